@@ -1,0 +1,8 @@
+# Third-party packages (Debian 12 names and CMake targets: ../shared/spec/toolchain.md).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+if(NOT TARGET yaml-cpp::yaml-cpp)
+  add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)
+endif()
+# Spectra (header-only, libspectra-dev): sparse shift-invert Lanczos for the lowest modes.
+find_path(SCOLE_SPECTRA_INCLUDE Spectra/SymGEigsShiftSolver.h REQUIRED)

@@ -1,0 +1,62 @@
+#pragma once
+/// @file json.hpp
+/// A small ordered JSON value for results files (summary.json). Non-finite numbers are
+/// written as null, never as NaN.
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "scole/core/types.hpp"
+
+namespace scole::io {
+
+class Json {
+ public:
+  Json() : kind_(Kind::kNull) {}
+  Json(double v) : kind_(Kind::kNumber), number_(v) {}  // NOLINT: implicit by design
+  Json(int v) : kind_(Kind::kNumber), number_(v) {}     // NOLINT
+  Json(bool v) : kind_(Kind::kBool), flag_(v) {}        // NOLINT
+  Json(const char* v) : kind_(Kind::kString), text_(v) {}  // NOLINT
+  Json(std::string v) : kind_(Kind::kString), text_(std::move(v)) {}  // NOLINT
+  Json(const Vec3& v);                                  // NOLINT: [x, y, z]
+  Json(const Vec& v);                                   // NOLINT: array
+  Json(const Mat& m);                                   // NOLINT: array of rows
+  Json(const std::vector<double>& v);                   // NOLINT
+  Json(const std::vector<std::string>& v);              // NOLINT
+  static Json Object();
+  static Json Array();
+
+  /// Object member (insertion order kept; setting a key twice replaces it).
+  Json& operator[](const std::string& key);
+  void Push(Json v);
+  std::string Dump(int indent = 2) const;
+
+ private:
+  enum class Kind { kNull, kNumber, kBool, kString, kArray, kObject };
+  void DumpTo(std::string& out, int indent, int depth) const;
+  Kind kind_;
+  double number_ = 0;
+  bool flag_ = false;
+  std::string text_;
+  std::vector<Json> items_;
+  std::vector<std::pair<std::string, Json>> members_;
+};
+
+/// Writes files so that a reader never sees half of one: each goes to a temporary name in
+/// the same directory and is renamed into place by Commit(). Nothing is written before.
+class AtomicOutputs {
+ public:
+  explicit AtomicOutputs(std::string dir) : dir_(std::move(dir)) {}
+  void Add(const std::string& name, std::string content);
+  /// Creates the directory if needed, writes every file, renames them into place.
+  /// Throws InputError if the directory cannot be written.
+  void Commit() const;
+
+ private:
+  std::string dir_;
+  std::vector<std::pair<std::string, std::string>> files_;
+};
+
+}  // namespace scole::io

@@ -1,0 +1,32 @@
+# One library per module; lower modules never link higher ones:
+#   core <- math <- fe <- model <- io <- sim ; scole::scole is the umbrella.
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in
+               ${PROJECT_BINARY_DIR}/include/scole/version.hpp @ONLY)
+
+function(scole_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(scole_${name} STATIC ${M_SOURCES})
+  add_library(scole::${name} ALIAS scole_${name})
+  target_include_directories(scole_${name}
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+           $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+           $<INSTALL_INTERFACE:include>
+    PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(scole_${name} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS})
+  scole_target_warnings(scole_${name})
+endfunction()
+
+scole_module(core SOURCES core/error.cpp core/units.cpp DEPS Eigen3::Eigen)
+scole_module(fe SOURCES fe/beam_element.cpp fe/mesh.cpp fe/assembly.cpp fe/modal.cpp
+             DEPS scole::core)
+target_include_directories(scole_fe SYSTEM PRIVATE ${SCOLE_SPECTRA_INCLUDE})
+scole_module(model SOURCES model/spacecraft.cpp model/statics.cpp model/modes.cpp
+             DEPS scole::fe)
+scole_module(io SOURCES io/yaml_reader.cpp io/model_file.cpp io/json.cpp
+             DEPS scole::model PRIVATE_DEPS yaml-cpp::yaml-cpp)
+scole_module(sim SOURCES sim/scenario_file.cpp sim/modal_job.cpp
+             DEPS scole::io PRIVATE_DEPS yaml-cpp::yaml-cpp)
+
+add_library(scole_scole INTERFACE)
+add_library(scole::scole ALIAS scole_scole)
+target_link_libraries(scole_scole INTERFACE scole::sim)

@@ -1,0 +1,248 @@
+#include "scole/io/model_file.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <functional>
+#include <map>
+#include <set>
+
+#include "yaml_reader.hpp"
+
+namespace scole::io {
+namespace {
+
+using detail::YamlReader;
+using model::ConnectionSpec;
+using model::ConnectionType;
+
+fe::BeamSection ReadSection(const YamlReader& r) {
+  r.ExpectMap({"EA", "EI", "EI_y", "EI_z", "GJ", "mass_per_length", "Ixx_per_m", "source"});
+  fe::BeamSection s;
+  s.EA = r["EA"].Positive();
+  if (r.Has("EI")) {
+    if (r.Has("EI_y") || r.Has("EI_z")) r["EI"].Fail("give either EI or EI_y and EI_z, not both");
+    s.EI_y = s.EI_z = r["EI"].Positive();
+  } else {
+    s.EI_y = r["EI_y"].Positive();
+    s.EI_z = r["EI_z"].Positive();
+  }
+  s.GJ = r["GJ"].Positive();
+  s.mass_per_length = r["mass_per_length"].Positive();
+  s.polar_gyration_sq = r.Has("Ixx_per_m") ? r["Ixx_per_m"].Positive(true) : 0.0;
+  return s;
+}
+
+Mat3 ReadInertia(const YamlReader& r) {
+  r.ExpectMap({"xx", "yy", "zz", "xy", "xz", "yz"});
+  Mat3 I;
+  const double xy = r.Get("xy", 0.0), xz = r.Get("xz", 0.0), yz = r.Get("yz", 0.0);
+  I << r["xx"].Positive(true), xy, xz, xy, r["yy"].Positive(true), yz, xz, yz, r["zz"].Positive(true);
+  const Eigen::SelfAdjointEigenSolver<Mat3> es(I);
+  const Vec3 p = es.eigenvalues();
+  // Positive semi-definite, and the triangle inequality I1 + I2 >= I3 of a real mass
+  // distribution. Fitted data (the SCOLE plate: 10.917 + 39.747 = 50.664 < 50.685) can break
+  // the latter by rounding; a shortfall up to 0.1 % of I3 is accepted (the mass matrix stays
+  // positive definite either way), more is a typing error.
+  const double tol = 1e-12 * p.cwiseAbs().maxCoeff();
+  if (p.minCoeff() < -tol || p[0] + p[1] < p[2] * (1 - 1e-3))
+    r.Fail("not a physical inertia matrix (principal moments must be >= 0 and satisfy the triangle inequality)",
+           "principal moments " + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]),
+           "a positive semi-definite inertia with I1 + I2 >= I3");
+  return I;
+}
+
+ConnectionSpec ReadConnection(const YamlReader& r, bool is_joint, const model::ModelSpec& m) {
+  if (is_joint)
+    r.ExpectMap({"point", "body", "type", "free_rotations", "yaw_swivel"});
+  else
+    r.ExpectMap({"point", "type", "free_rotations", "yaw_swivel"});
+  ConnectionSpec c;
+  c.where = r.where();
+  c.point = r["point"].AsString();
+  if (!m.FindPoint(c.point)) r["point"].Fail("unknown point", c.point, "a name under 'points'");
+  if (is_joint) {
+    c.body = r["body"].AsString();
+    if (!m.FindBody(c.body)) r["body"].Fail("unknown body", c.body, "a name under 'bodies'");
+  }
+  const std::string type = r["type"].AsChoice({"clamp", "pin", "universal"});
+  if (type == "pin") {
+    c.type = ConnectionType::kPin;
+    c.free = {true, true, true};
+  } else if (type == "universal") {
+    c.type = ConnectionType::kUniversal;
+    const YamlReader fr = r["free_rotations"];
+    for (const auto& a : fr.AsStrings()) {
+      if (a == "x") c.free[0] = true;
+      else if (a == "y") c.free[1] = true;
+      else if (a == "z") c.free[2] = true;
+      else fr.Fail("unknown rotation axis", a, "x, y, z");
+    }
+  } else if (r.Has("free_rotations")) {
+    r["free_rotations"].Fail("only a universal joint has free rotations", "", "remove the key or use type: universal");
+  }
+  if (r.Get("yaw_swivel", false)) c.free[2] = true;  // a swivel frees the rotation about z0
+  return c;
+}
+
+// Every appendage member must hang on the reference body through a chain of members; a loose
+// part has a singular stiffness (it would float away) and is rejected here, with its name.
+void CheckConnected(const model::ModelSpec& m, const YamlReader& members) {
+  std::map<std::string, std::string> parent;
+  std::function<std::string(const std::string&)> find = [&](const std::string& a) {
+    auto it = parent.find(a);
+    if (it == parent.end() || it->second == a) return parent[a] = a;
+    return it->second = find(it->second);
+  };
+  auto in_suspension = [&](const std::string& n) {
+    return m.suspension && m.suspension->members[0] == n;
+  };
+  for (const auto& mm : m.members)
+    if (!in_suspension(mm.name)) parent[find(mm.from)] = find(mm.to);
+  const auto& body = *m.FindBody(m.reference_body);
+  std::set<std::string> held;
+  for (const auto& a : body.attached) held.insert(find(a));
+  for (std::size_t i = 0; i < m.members.size(); ++i) {
+    const auto& mm = m.members[i];
+    if (in_suspension(mm.name)) continue;
+    if (!held.count(find(mm.from)))
+      members.At(i).Fail("member is not connected to the reference body through members and attached points",
+                         mm.name, "members whose chain reaches a point in bodies[].attached");
+  }
+  for (const auto& l : m.lumped_masses)
+    if (l.body.empty() && !held.count(find(l.point)))
+      throw InputError(l.where, "lumped_masses", "lumped mass '" + l.name + "' sits on a point no appendage member reaches",
+                       l.point, "a member end point, or give 'body' to put it on the rigid body");
+}
+
+}  // namespace
+
+model::ModelSpec LoadModel(const std::string& path) {
+  const YamlReader root = YamlReader::Load(path);
+  root.ExpectMap({"name", "units", "description", "source", "mesh", "points", "sections", "members",
+                  "bodies", "lumped_masses", "reference_body", "suspension"});
+  model::ModelSpec m;
+  m.file = path;
+  m.name = root["name"].AsString();
+  const YamlReader units = root["units"];
+  const std::string un = units.AsString();
+  const UnitSystem* us = FindUnitSystem(un);
+  if (!us) units.Fail("unknown unit system", un, KnownUnitSystems());
+  m.units = *us;
+  if (root.Has("mesh")) {
+    const YamlReader mesh = root["mesh"];
+    mesh.ExpectMap({"refinement"});
+    m.refinement = mesh.Get("refinement", 1);
+    if (m.refinement < 1 || m.refinement > 64)
+      mesh["refinement"].Fail("out of range", std::to_string(m.refinement), "an integer from 1 to 64");
+  }
+
+  for (const auto& [name, p] : root["points"].Items()) m.points.push_back({name, p.AsVec3()});
+
+  for (const auto& [name, s] : root["sections"].Items()) m.sections.push_back({name, ReadSection(s)});
+
+  const YamlReader bodies = root["bodies"];
+  bodies.ExpectSequence();
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const YamlReader b = bodies.At(i);
+    b.ExpectMap({"name", "mass", "center_of_mass", "inertia", "attached", "source"});
+    model::RigidBodySpec rb;
+    rb.where = b.where();
+    rb.name = b["name"].AsString();
+    rb.mass = b["mass"].Positive();
+    rb.center_of_mass = b["center_of_mass"].AsVec3();
+    rb.inertia = ReadInertia(b["inertia"]);
+    if (b.Has("attached")) {
+      const YamlReader at = b["attached"];
+      rb.attached = at.AsStrings();
+      for (std::size_t k = 0; k < rb.attached.size(); ++k)
+        if (!m.FindPoint(rb.attached[k])) at.At(k).Fail("unknown point", rb.attached[k], "a name under 'points'");
+    }
+    m.bodies.push_back(rb);
+  }
+  if (m.bodies.empty()) bodies.Fail("at least one rigid body is needed (the reference body)");
+  if (m.bodies.size() > 1)
+    bodies.At(1).Fail("only one rigid body (the reference body) is supported; carry further parts as lumped masses");
+  m.reference_body = root.Get("reference_body", m.bodies.front().name);
+  if (!m.FindBody(m.reference_body))
+    root["reference_body"].Fail("unknown body", m.reference_body, "a name under 'bodies'");
+
+  const YamlReader members = root["members"];
+  members.ExpectSequence();
+  std::set<std::string> member_names;
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    const YamlReader r = members.At(i);
+    r.ExpectMap({"name", "group", "from", "to", "section", "elements", "reference"});
+    model::MemberSpec mm;
+    mm.where = r.where();
+    mm.name = r["name"].AsString();
+    if (!member_names.insert(mm.name).second) r["name"].Fail("duplicate member name", mm.name, "a unique name");
+    mm.group = r.Get("group", mm.name);
+    mm.from = r["from"].AsString();
+    mm.to = r["to"].AsString();
+    for (const char* k : {"from", "to"}) {
+      const std::string p = r[k].AsString();
+      if (!m.FindPoint(p)) r[k].Fail("unknown point", p, "a name under 'points'");
+    }
+    const Vec3 axis = m.FindPoint(mm.to)->x - m.FindPoint(mm.from)->x;
+    if (axis.norm() <= 0) r["to"].Fail("the member has zero length", mm.to, "two distinct points");
+    mm.section = r["section"].AsString();
+    if (!m.FindSection(mm.section)) r["section"].Fail("unknown section", mm.section, "a name under 'sections'");
+    mm.elements = r.Get("elements", 1);
+    if (mm.elements < 1 || mm.elements > 1000)
+      r["elements"].Fail("out of range", std::to_string(mm.elements), "an integer from 1 to 1000");
+    if (r.Has("reference")) {
+      const Vec3 ref = r["reference"].AsVec3();
+      if (ref.cross(axis.normalized()).norm() < 1e-6 * ref.norm() || ref.norm() == 0)
+        r["reference"].Fail("parallel to the member (or zero)", "", "a vector not parallel to the member");
+      mm.reference = ref;
+    }
+    m.members.push_back(mm);
+  }
+
+  if (root.Has("lumped_masses")) {
+    const YamlReader lm = root["lumped_masses"];
+    lm.ExpectSequence();
+    for (std::size_t i = 0; i < lm.size(); ++i) {
+      const YamlReader r = lm.At(i);
+      r.ExpectMap({"name", "point", "mass", "body", "source"});
+      model::LumpedMassSpec l;
+      l.where = r.where();
+      l.name = r["name"].AsString();
+      l.point = r["point"].AsString();
+      if (!m.FindPoint(l.point)) r["point"].Fail("unknown point", l.point, "a name under 'points'");
+      l.mass = r["mass"].Positive();
+      l.body = r.Get("body", std::string());
+      if (!l.body.empty() && !m.FindBody(l.body)) r["body"].Fail("unknown body", l.body, "a name under 'bodies'");
+      m.lumped_masses.push_back(l);
+    }
+  }
+
+  if (root.Has("suspension")) {
+    const YamlReader s = root["suspension"];
+    s.ExpectMap({"members", "support", "joint", "placement", "joint_height"});
+    model::SuspensionSpec sp;
+    const YamlReader sm = s["members"];
+    sp.members = sm.AsStrings();
+    if (sp.members.size() != 1) sm.Fail("the suspension is one cable member", std::to_string(sp.members.size()) + " members", "a list of one member name");
+    sp.support = ReadConnection(s["support"], false, m);
+    sp.joint = ReadConnection(s["joint"], true, m);
+    if (sp.joint.body != m.reference_body)
+      s["joint"]["body"].Fail("the suspension joint must be on the reference body", sp.joint.body, m.reference_body);
+    const model::MemberSpec* cable = nullptr;
+    for (const auto& mm : m.members)
+      if (mm.name == sp.members[0]) cable = &mm;
+    if (!cable) sm.At(0).Fail("unknown member", sp.members[0], "a name under 'members'");
+    const bool ends_ok = (cable->from == sp.support.point && cable->to == sp.joint.point) ||
+                         (cable->to == sp.support.point && cable->from == sp.joint.point);
+    if (!ends_ok)
+      sm.At(0).Fail("the cable must run from the support point to the joint point", cable->from + " -> " + cable->to,
+                    sp.support.point + " -> " + sp.joint.point);
+    const std::string pl = s.Has("placement") ? s["placement"].AsChoice({"level", "as_given"}) : "level";
+    sp.placement = pl == "level" ? model::JointPlacement::kLevel : model::JointPlacement::kAsGiven;
+    if (sp.placement == model::JointPlacement::kLevel) sp.joint_height = s["joint_height"].Positive();
+    m.suspension = sp;
+  }
+  CheckConnected(m, members);
+  return m;
+}
+
+}  // namespace scole::io

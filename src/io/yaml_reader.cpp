@@ -1,0 +1,169 @@
+#include "yaml_reader.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace scole::io::detail {
+
+YamlReader YamlReader::Load(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError({path, 0, 0}, "", "cannot open file", "", "an existing, readable YAML file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  try {
+    YAML::Node n = YAML::Load(ss.str());
+    if (!n || n.IsNull()) throw InputError({path, 1, 1}, "", "the file is empty", "", "a YAML map");
+    return YamlReader(n, path, "");
+  } catch (const YAML::Exception& e) {
+    throw InputError({path, e.mark.line + 1, e.mark.column + 1}, "", "YAML syntax error: " + e.msg);
+  }
+}
+
+SourceLocation YamlReader::where() const {
+  const YAML::Mark m = node_.Mark();
+  if (m.is_null()) return {file_, 0, 0};
+  return {file_, m.line + 1, m.column + 1};
+}
+
+void YamlReader::Fail(const std::string& message, const std::string& value,
+                      const std::string& allowed) const {
+  throw InputError(where(), path_, message, value, allowed);
+}
+
+namespace {
+std::string Join(std::initializer_list<const char*> xs) {
+  std::string s;
+  for (const char* x : xs) s += (s.empty() ? "" : ", ") + std::string(x);
+  return s;
+}
+std::string Scalar(const YAML::Node& n) {
+  if (n.IsScalar()) return n.Scalar();
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a map";
+  return "nothing";
+}
+}  // namespace
+
+void YamlReader::ExpectMap() const {
+  if (!node_.IsMap()) Fail("expected a map", Scalar(node_), "key: value pairs");
+}
+
+void YamlReader::ExpectMap(std::initializer_list<const char*> allowed) const {
+  ExpectMap();
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string k = it->first.as<std::string>();
+    bool ok = false;
+    for (const char* a : allowed) ok = ok || k == a;
+    if (!ok) {
+      const YAML::Mark m = it->first.Mark();
+      throw InputError({file_, m.line + 1, m.column + 1}, path_.empty() ? k : path_ + "." + k,
+                       "unknown key", k, Join(allowed));
+    }
+  }
+}
+
+void YamlReader::ExpectSequence() const {
+  if (!node_.IsSequence()) Fail("expected a list", Scalar(node_), "a YAML list");
+}
+
+YamlReader YamlReader::operator[](const std::string& key) const {
+  ExpectMap();
+  const std::string p = path_.empty() ? key : path_ + "." + key;
+  if (!node_[key]) throw InputError(where(), p, "missing required key");
+  return YamlReader(node_[key], file_, p);
+}
+
+YamlReader YamlReader::At(std::size_t i) const {
+  return YamlReader(node_[i], file_, path_ + "[" + std::to_string(i) + "]");
+}
+
+std::vector<std::pair<std::string, YamlReader>> YamlReader::Items() const {
+  ExpectMap();
+  std::vector<std::pair<std::string, YamlReader>> out;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string k = it->first.as<std::string>();
+    out.emplace_back(k, YamlReader(it->second, file_, path_.empty() ? k : path_ + "." + k));
+  }
+  return out;
+}
+
+std::string YamlReader::AsString() const {
+  if (!node_.IsScalar()) Fail("expected a string", Scalar(node_), "a string");
+  return node_.Scalar();
+}
+
+double YamlReader::AsDouble() const {
+  if (!node_.IsScalar()) Fail("expected a number", Scalar(node_), "a number");
+  const std::string s = node_.Scalar();
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(s, &used);
+    if (used != s.size() || !std::isfinite(v)) throw std::invalid_argument(s);
+    return v;
+  } catch (const std::exception&) {
+    Fail("expected a number", s, "a finite number");
+  }
+}
+
+int YamlReader::AsInt() const {
+  const double v = AsDouble();
+  if (v != std::floor(v) || std::abs(v) > 1e9) Fail("expected an integer", node_.Scalar(), "an integer");
+  return static_cast<int>(v);
+}
+
+bool YamlReader::AsBool() const {
+  const std::string s = AsString();
+  if (s == "true") return true;
+  if (s == "false") return false;
+  Fail("expected a boolean", s, "true, false");
+}
+
+Vec3 YamlReader::AsVec3() const {
+  if (!node_.IsSequence() || node_.size() != 3) Fail("expected three numbers", Scalar(node_), "[x, y, z]");
+  return Vec3(At(0).AsDouble(), At(1).AsDouble(), At(2).AsDouble());
+}
+
+std::vector<std::string> YamlReader::AsStrings() const {
+  ExpectSequence();
+  std::vector<std::string> v;
+  for (std::size_t i = 0; i < size(); ++i) v.push_back(At(i).AsString());
+  return v;
+}
+
+std::string YamlReader::AsChoice(std::initializer_list<const char*> choices) const {
+  const std::string s = AsString();
+  for (const char* c : choices)
+    if (s == c) return s;
+  Fail("not an allowed value", s, Join(choices));
+}
+
+std::string YamlReader::Get(const std::string& key, const std::string& def) const {
+  return Has(key) ? (*this)[key].AsString() : def;
+}
+double YamlReader::Get(const std::string& key, double def) const {
+  return Has(key) ? (*this)[key].AsDouble() : def;
+}
+int YamlReader::Get(const std::string& key, int def) const {
+  return Has(key) ? (*this)[key].AsInt() : def;
+}
+bool YamlReader::Get(const std::string& key, bool def) const {
+  return Has(key) ? (*this)[key].AsBool() : def;
+}
+
+double YamlReader::Positive(bool allow_zero) const {
+  const double v = AsDouble();
+  if (allow_zero ? v < 0 : v <= 0) Fail(allow_zero ? "must not be negative" : "must be positive",
+                                        node_.Scalar(), allow_zero ? "a number >= 0" : "a number > 0");
+  return v;
+}
+
+std::string Resolve(const std::string& base_file, const std::string& relative) {
+  namespace fs = std::filesystem;
+  const fs::path r(relative);
+  if (r.is_absolute()) return relative;
+  return (fs::path(base_file).parent_path() / r).lexically_normal().string();
+}
+
+}  // namespace scole::io::detail

@@ -1,0 +1,70 @@
+#pragma once
+// Strict YAML reading (private to src/io): every accessor knows the file, the key path and the
+// node's line/column, so that a bad value becomes one InputError naming all of them.
+#include <yaml-cpp/yaml.h>
+
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scole/core/error.hpp"
+#include "scole/core/types.hpp"
+
+namespace scole::io::detail {
+
+class YamlReader {
+ public:
+  /// Parses `path`; throws InputError on a missing file or a YAML syntax error.
+  static YamlReader Load(const std::string& path);
+  YamlReader(YAML::Node node, std::string file, std::string path)
+      : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+
+  const std::string& file() const { return file_; }
+  const std::string& path() const { return path_; }
+  const YAML::Node& node() const { return node_; }
+  SourceLocation where() const;
+  [[noreturn]] void Fail(const std::string& message, const std::string& value = {},
+                         const std::string& allowed = {}) const;
+
+  bool IsMap() const { return node_.IsMap(); }
+  bool IsSequence() const { return node_.IsSequence(); }
+  bool Has(const std::string& key) const { return node_.IsMap() && node_[key]; }
+  /// Requires a map whose keys are all in `allowed`.
+  void ExpectMap(std::initializer_list<const char*> allowed) const;
+  void ExpectMap() const;  ///< any keys
+  void ExpectSequence() const;
+
+  YamlReader operator[](const std::string& key) const;  ///< required child of a map
+  YamlReader At(std::size_t i) const;                   ///< element of a sequence
+  std::size_t size() const { return node_.size(); }
+  std::vector<std::pair<std::string, YamlReader>> Items() const;  ///< map entries in file order
+
+  std::string AsString() const;
+  double AsDouble() const;
+  int AsInt() const;
+  bool AsBool() const;
+  Vec3 AsVec3() const;
+  std::vector<std::string> AsStrings() const;
+  /// One of `choices`.
+  std::string AsChoice(std::initializer_list<const char*> choices) const;
+
+  // Optional children with defaults.
+  std::string Get(const std::string& key, const std::string& def) const;
+  double Get(const std::string& key, double def) const;
+  int Get(const std::string& key, int def) const;
+  bool Get(const std::string& key, bool def) const;
+
+  /// A number > 0 (or >= 0 when `allow_zero`).
+  double Positive(bool allow_zero = false) const;
+
+ private:
+  YAML::Node node_;
+  std::string file_;
+  std::string path_;
+};
+
+/// A path relative to the directory of `base_file` (absolute paths unchanged).
+std::string Resolve(const std::string& base_file, const std::string& relative);
+
+}  // namespace scole::io::detail

@@ -1,0 +1,192 @@
+#include "scole/sim/modal_job.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <sstream>
+
+#include "scole/model/modes.hpp"
+#include "scole/model/statics.hpp"
+
+namespace scole::sim {
+namespace {
+
+std::string Fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+double PercentDiff(double model, double paper) {
+  return paper != 0 ? 100.0 * (model - paper) / paper : std::nan("");
+}
+
+// A row "name  model  paper  diff%" for the console.
+std::string Row(const std::string& name, double model, std::optional<double> paper, const char* f = "%12.5f") {
+  std::string s = name;
+  s.resize(28, ' ');
+  s += Fmt(f, model);
+  if (paper) {
+    s += Fmt(f, *paper);
+    const double d = PercentDiff(model, *paper);
+    s += std::isfinite(d) ? Fmt("%9.2f %%", d) : std::string("        -");
+  }
+  return s + "\n";
+}
+
+Vec3 JointPoint(const Scenario& s, const model::Spacecraft& sc) {
+  if (sc.suspended()) return sc.pivot();
+  if (s.model.suspension) return s.model.FindPoint(s.model.suspension->joint.point)->x;
+  return Vec3::Zero();
+}
+
+}  // namespace
+
+ModalJobResult RunModalJob(const Scenario& s) {
+  const bool lab = s.environment.type == EnvironmentType::kLaboratory;
+  model::BuildOptions bo;
+  bo.with_suspension = lab;
+  bo.gravity = s.environment.gravity;
+  const model::Spacecraft sc = model::Spacecraft::Build(s.model, bo);
+  const model::MassProperties mp = sc.Mass();
+  const Vec3 joint = JointPoint(s, sc);
+  const Mat3 I_joint = mp.InertiaAbout(joint);
+  const std::string& L = s.model.units.length;
+  const std::string& Mu = s.model.units.mass;
+  const PaperReference* ref = s.reference ? &*s.reference : nullptr;
+
+  ModalJobResult out;
+  io::Json& j = out.summary;
+  j["units"] = s.model.units.name;
+  j["scenario"] = s.file;
+  j["environment"] = ToString(s.environment.type);
+  io::Json& jm = j["model"];
+  jm["name"] = s.model.name;
+  jm["file"] = s.model_file;
+  jm["nodes"] = sc.mesh().num_nodes();
+  jm["elements"] = static_cast<int>(sc.mesh().elements.size());
+  jm["dof"] = sc.num_hybrid();
+  jm["refinement"] = s.model.refinement;
+
+  std::ostringstream rep;
+  rep << "scole-sim: " << s.model.name << ", " << ToString(s.environment.type) << " ("
+      << s.model.units.name << "), " << sc.num_hybrid() << " DOFs\n";
+  if (ref) rep << "paper: " << ref->source << "\n";
+  rep << "\nMass properties (undeformed; cable apart)       model       paper     diff\n";
+  rep << Row("total mass [" + Mu + "]", mp.mass, ref ? ref->total_mass : std::nullopt);
+  const char* ax[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i)
+    rep << Row(std::string("center of mass ") + ax[i] + " [" + L + "]", mp.center_of_mass[i],
+               ref && ref->center_of_mass ? std::optional<double>((*ref->center_of_mass)[i]) : std::nullopt);
+  const char* comp[6][2] = {{"xx", "00"}, {"yy", "11"}, {"zz", "22"}, {"xy", "01"}, {"xz", "02"}, {"yz", "12"}};
+  for (const auto& c : comp) {
+    const int r = c[1][0] - '0', k = c[1][1] - '0';
+    rep << Row(std::string("I_B ") + c[0] + " [" + Mu + "-" + L + "^2]", I_joint(r, k),
+               ref && ref->inertia_about_joint ? std::optional<double>((*ref->inertia_about_joint)(r, k)) : std::nullopt,
+               "%12.4f");
+  }
+  io::Json& jp = j["mass_properties"];
+  jp["total_mass"] = mp.mass;
+  jp["center_of_mass"] = mp.center_of_mass;
+  jp["inertia_about_com"] = Mat(mp.inertia_com);
+  jp["joint"] = joint;
+  jp["inertia_about_joint"] = Mat(I_joint);
+  jp["inertia_about_origin"] = Mat(mp.InertiaAbout(Vec3::Zero()));
+  io::Json& parts = jp["parts"];
+  for (const auto& g : sc.groups()) {
+    const model::MassProperties pg = sc.MassOfGroup(g);
+    if (pg.mass <= 0) continue;
+    parts[g]["mass"] = pg.mass;
+    parts[g]["center_of_mass"] = pg.center_of_mass;
+  }
+
+  SpMat K = sc.K_elastic();
+  if (lab) {
+    const model::GravityEquilibrium eq = model::SolveGravityEquilibrium(sc, s.environment.gravity);
+    model::LinearizationTerms terms;
+    terms.preload = s.modes.preload;
+    terms.rigid_gravity = s.modes.rigid_gravity;
+    terms.rotation_coupling = s.modes.rotation_coupling;
+    K = model::LinearizedStiffness(sc, eq, terms);
+    const Vec3 d = eq.center_of_mass_sagged - eq.center_of_mass_undeformed;
+    rep << "\nStatic equilibrium under gravity (g = " << Fmt("%.5f", s.environment.gravity) << " " << L
+        << "/s^2)         model       paper     diff\n";
+    for (int i = 0; i < 3; ++i)
+      rep << Row(std::string("sagged center of mass ") + ax[i], eq.center_of_mass_sagged[i],
+                 ref && ref->sagged_center_of_mass ? std::optional<double>((*ref->sagged_center_of_mass)[i]) : std::nullopt);
+    std::optional<Vec3> dref;
+    if (ref && ref->sagged_center_of_mass && ref->center_of_mass) dref = *ref->sagged_center_of_mass - *ref->center_of_mass;
+    for (int i = 0; i < 3; ++i)
+      rep << Row(std::string("sag of the c.o.m. ") + ax[i], d[i], dref ? std::optional<double>((*dref)[i]) : std::nullopt, "%12.5f");
+    for (int i = 0; i < 3; ++i) rep << Row(std::string("joint B ") + ax[i] + " [" + L + "]", eq.joint[i], std::nullopt);
+    rep << Row("tilt of the plate [deg]", eq.tilt * 180 / std::numbers::pi, std::nullopt, "%12.4f");
+    io::Json& js = j["static"];
+    js["gravity"] = eq.gravity;
+    js["center_of_mass"] = eq.center_of_mass_sagged;
+    js["center_of_mass_undeformed"] = eq.center_of_mass_undeformed;
+    js["center_of_mass_shift"] = d;
+    js["joint"] = eq.joint;
+    js["tilt_deg"] = eq.tilt * 180 / std::numbers::pi;
+    js["joint_moment"] = eq.joint_moment;
+    // Axial force range per member group.
+    io::Json& jf = js["axial_force"];
+    std::vector<double> lo(sc.groups().size(), 1e300), hi(sc.groups().size(), -1e300);
+    for (std::size_t e = 0; e < sc.mesh().elements.size(); ++e) {
+      const int g = [&] {
+        const auto& mem = s.model.members[sc.mesh().elements[e].member];
+        for (std::size_t k = 0; k < sc.groups().size(); ++k)
+          if (sc.groups()[k] == mem.group) return static_cast<int>(k);
+        return 0;
+      }();
+      lo[g] = std::min(lo[g], eq.axial_force[e]);
+      hi[g] = std::max(hi[g], eq.axial_force[e]);
+    }
+    rep << "member axial force [" << s.model.units.force << "] (tension +)\n";
+    for (std::size_t g = 0; g < sc.groups().size(); ++g) {
+      if (lo[g] > hi[g]) continue;
+      jf[sc.groups()[g]]["min"] = lo[g];
+      jf[sc.groups()[g]]["max"] = hi[g];
+      rep << "  " << sc.groups()[g] << ": " << Fmt("%.4g", lo[g]) << " .. " << Fmt("%.4g", hi[g]) << "\n";
+    }
+  }
+
+  const model::Modes modes = model::ComputeModes(sc, K, s.modes.count);
+  const std::vector<double>* paper_f =
+      ref ? (lab ? &ref->frequencies_laboratory : &ref->frequencies_space) : nullptr;
+  if (paper_f && paper_f->empty()) paper_f = nullptr;
+  rep << "\nNatural frequencies [Hz]" << (lab ? " (about the static equilibrium)" : " (free-free)")
+      << "   model       paper     diff   largest kinetic-energy share\n";
+  std::ostringstream csv;
+  csv << "mode,frequency [Hz],paper [Hz],difference [%]";
+  for (const auto& g : sc.groups()) csv << ",KE share " << g << " [-]";
+  csv << "\n";
+  for (int k = 0; k < modes.frequencies_hz.size(); ++k) {
+    const double f = modes.frequencies_hz[k];
+    std::optional<double> pf;
+    if (paper_f && k < static_cast<int>(paper_f->size())) pf = (*paper_f)[k];
+    Eigen::Index gmax = 0;
+    modes.energy_shares.col(k).maxCoeff(&gmax);
+    std::string line = Row("  mode " + std::to_string(k + 1), f, pf, "%12.4f");
+    line.pop_back();
+    rep << line << "   " << sc.groups()[gmax] << " " << Fmt("%.0f%%", 100 * modes.energy_shares(gmax, k)) << "\n";
+    csv << k + 1 << "," << Fmt("%.8g", f) << "," << (pf ? Fmt("%.6g", *pf) : std::string()) << ","
+        << (pf && std::isfinite(PercentDiff(f, *pf)) ? Fmt("%.4f", PercentDiff(f, *pf)) : std::string());
+    for (Eigen::Index g = 0; g < modes.energy_shares.rows(); ++g) csv << "," << Fmt("%.6f", modes.energy_shares(g, k));
+    csv << "\n";
+  }
+  io::Json& jmodes = j["modes"];
+  jmodes["frequencies_hz"] = modes.frequencies_hz;
+  jmodes["eigenvalues"] = modes.eigenvalues;
+  io::Json& shares = jmodes["energy_shares"];
+  for (std::size_t g = 0; g < sc.groups().size(); ++g)
+    shares[sc.groups()[g]] = Vec(modes.energy_shares.row(static_cast<Eigen::Index>(g)).transpose());
+  if (paper_f) {
+    j["paper"]["source"] = ref->source;
+    j["paper"]["frequencies_hz"] = *paper_f;
+  }
+  out.modes_csv = csv.str();
+  out.report = rep.str();
+  return out;
+}
+
+}  // namespace scole::sim

@@ -1,0 +1,119 @@
+#include <cmath>
+
+#include "io/yaml_reader.hpp"
+#include "scole/io/model_file.hpp"
+#include "scole/sim/scenario.hpp"
+
+namespace scole::sim {
+
+using io::detail::YamlReader;
+
+const char* ToString(EnvironmentType t) {
+  switch (t) {
+    case EnvironmentType::kSpace: return "space";
+    case EnvironmentType::kOrbit: return "orbit";
+    case EnvironmentType::kLaboratory: return "laboratory";
+  }
+  return "?";
+}
+
+namespace {
+
+std::vector<double> Doubles(const YamlReader& r) {
+  r.ExpectSequence();
+  std::vector<double> v;
+  for (std::size_t i = 0; i < r.size(); ++i) v.push_back(r.At(i).AsDouble());
+  return v;
+}
+
+PaperReference LoadReference(const std::string& path, const model::ModelSpec& model,
+                             const YamlReader& from) {
+  const YamlReader r = YamlReader::Load(path);
+  r.ExpectMap({"source", "units", "total_mass", "center_of_mass", "sagged_center_of_mass",
+               "inertia_about_joint", "frequencies_hz"});
+  const std::string units = r["units"].AsString();
+  if (units != model.units.name)
+    from.Fail("the reference values are in other units than the model", units, model.units.name);
+  PaperReference p;
+  p.source = r["source"].AsString();
+  if (r.Has("total_mass")) p.total_mass = r["total_mass"].Positive();
+  if (r.Has("center_of_mass")) p.center_of_mass = r["center_of_mass"].AsVec3();
+  if (r.Has("sagged_center_of_mass")) p.sagged_center_of_mass = r["sagged_center_of_mass"].AsVec3();
+  if (r.Has("inertia_about_joint")) {
+    const YamlReader I = r["inertia_about_joint"];
+    I.ExpectSequence();
+    if (I.size() != 3) I.Fail("expected three rows", std::to_string(I.size()) + " rows", "a 3x3 matrix");
+    Mat3 m;
+    for (int i = 0; i < 3; ++i) m.row(i) = I.At(i).AsVec3().transpose();
+    p.inertia_about_joint = m;
+  }
+  if (r.Has("frequencies_hz")) {
+    const YamlReader f = r["frequencies_hz"];
+    f.ExpectMap({"laboratory", "space"});
+    if (f.Has("laboratory")) p.frequencies_laboratory = Doubles(f["laboratory"]);
+    if (f.Has("space")) p.frequencies_space = Doubles(f["space"]);
+  }
+  return p;
+}
+
+}  // namespace
+
+Scenario LoadScenario(const std::string& path) {
+  const YamlReader root = YamlReader::Load(path);
+  root.ExpectMap({"model", "environment", "modes", "reference"});
+  Scenario s;
+  s.file = path;
+  const YamlReader mr = root["model"];
+  s.model_file = io::detail::Resolve(path, mr.AsString());
+  try {
+    s.model = io::LoadModel(s.model_file);
+  } catch (const InputError& e) {
+    // A missing model file is the scenario's mistake: say where it was named.
+    if (e.where().line == 0 && e.key().empty())
+      mr.Fail(std::string("cannot load the model: ") + e.what(), mr.AsString(), "a path relative to the scenario file");
+    throw;
+  }
+
+  const YamlReader env = root["environment"];
+  env.ExpectMap({"type", "gravity"});
+  const std::string type = env["type"].AsChoice({"space", "orbit", "laboratory"});
+  s.environment.type = type == "space" ? EnvironmentType::kSpace
+                       : type == "orbit" ? EnvironmentType::kOrbit
+                                         : EnvironmentType::kLaboratory;
+  if (s.environment.type == EnvironmentType::kOrbit)
+    env["type"].Fail("the orbit environment arrives with the equations of motion", type, "space, laboratory");
+  s.environment.gravity = 0;
+  if (s.environment.type == EnvironmentType::kLaboratory) {
+    s.environment.gravity = s.model.units.standard_gravity;
+    if (env.Has("gravity")) {
+      const YamlReader g = env["gravity"];
+      if (g.node().IsScalar() && g.node().Scalar() == "standard")
+        s.environment.gravity = s.model.units.standard_gravity;
+      else
+        s.environment.gravity = g.Positive();
+    }
+    if (!s.model.suspension)
+      env["type"].Fail("the laboratory environment needs a model with a 'suspension' section", type,
+                       "space, or a model with a suspension");
+  } else if (env.Has("gravity")) {
+    env["gravity"].Fail("gravity is only used in the laboratory environment", "", "remove the key");
+  }
+
+  if (root.Has("modes")) {
+    const YamlReader m = root["modes"];
+    m.ExpectMap({"count", "preload", "rigid_gravity", "rotation_coupling"});
+    s.modes.count = m.Get("count", s.modes.count);
+    if (s.modes.count < 1 || s.modes.count > 500)
+      m["count"].Fail("out of range", std::to_string(s.modes.count), "an integer from 1 to 500");
+    s.modes.preload = m.Get("preload", true);
+    s.modes.rigid_gravity = m.Get("rigid_gravity", true);
+    s.modes.rotation_coupling = m.Get("rotation_coupling", true);
+  }
+  if (root.Has("reference")) {
+    const YamlReader r = root["reference"];
+    s.reference = LoadReference(io::detail::Resolve(path, r.AsString()), s.model, r);
+  }
+  return s;
+}
+
+}  // namespace scole::sim
