@@ -7,3 +7,8 @@ function(scole_test name)
   scole_target_warnings(${name})
   gtest_discover_tests(${name} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60)
 endfunction()
+
+add_subdirectory(fe)     # closed-form element and assembly tests
+add_subdirectory(model)  # SCOLE against the paper, statics, linearisation
+add_subdirectory(io)     # strict YAML, results files
+add_subdirectory(cli)    # the scole-sim program: smoke tests and failure paths

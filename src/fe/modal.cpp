@@ -30,19 +30,41 @@ void SortAscending(ModalResult& r) {
 }
 
 ModalResult Dense(const SpMat& K, const SpMat& M, int count, double shift) {
-  // Solve (K - shift M)^{-1}-free: the generalized symmetric problem directly.
-  const Mat Kd = Mat(K), Md = Mat(M);
-  Eigen::GeneralizedSelfAdjointEigenSolver<Mat> es(0.5 * (Kd + Kd.transpose()),
-                                                   0.5 * (Md + Md.transpose()));
+  // Shift-invert in dense form, for the accuracy of the LOW modes when the stiffness spans
+  // many decades (a stiff cable on a soft pendulum): with L L^T = K - shift M,
+  //   L^{-1} M L^{-T} y = mu y,  mu = 1 / (lambda - shift),  x = L^{-T} y,
+  // so the wanted modes are the largest mu and their error is relative to them.
+  const Mat Kd = 0.5 * (Mat(K) + Mat(K).transpose());
+  const Mat Md = 0.5 * (Mat(M) + Mat(M).transpose());
+  const Eigen::LLT<Mat> llt(Kd - shift * Md);
+  ModalResult r;
+  if (llt.info() == Eigen::Success) {
+    const Mat Li_M = llt.matrixL().solve(Md);
+    const Mat A = llt.matrixL().solve(Li_M.transpose());  // L^{-1} M L^{-T}
+    Eigen::SelfAdjointEigenSolver<Mat> es(0.5 * (A + A.transpose()));
+    if (es.info() != Eigen::Success)
+      throw NumericalError("dense eigensolver failed", "EIGEN_NO_CONVERGENCE");
+    const int n = std::min<int>(count, static_cast<int>(A.rows()));
+    r.eigenvalues.resize(n);
+    r.eigenvectors.resize(A.rows(), n);
+    for (int k = 0; k < n; ++k) {
+      const int j = static_cast<int>(A.rows()) - 1 - k;  // largest mu first
+      r.eigenvalues[k] = shift + 1.0 / es.eigenvalues()[j];
+      Vec x = llt.matrixU().solve(es.eigenvectors().col(j));
+      x /= std::sqrt(x.dot(Md * x));
+      r.eigenvectors.col(k) = x;
+    }
+    SortAscending(r);
+    return r;
+  }
+  // K - shift M is indefinite (an unstable mode below the shift): plain generalized problem.
+  Eigen::GeneralizedSelfAdjointEigenSolver<Mat> es(Kd, Md);
   if (es.info() != Eigen::Success)
     throw NumericalError("dense generalized eigensolver failed (is M positive definite?)",
                          "EIGEN_NO_CONVERGENCE");
-  ModalResult r;
-  int first = 0;
-  while (first < Kd.rows() && es.eigenvalues()[first] < shift) ++first;
-  const int n = std::min<int>(count, static_cast<int>(Kd.rows()) - first);
-  r.eigenvalues = es.eigenvalues().segment(first, n);
-  r.eigenvectors = es.eigenvectors().middleCols(first, n);
+  const int n = std::min<int>(count, static_cast<int>(Kd.rows()));
+  r.eigenvalues = es.eigenvalues().head(n);
+  r.eigenvectors = es.eigenvectors().leftCols(n);
   return r;
 }
 

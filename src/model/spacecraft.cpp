@@ -168,11 +168,13 @@ Spacecraft Spacecraft::Build(const ModelSpec& spec, const BuildOptions& opt) {
   // K_A q0 = Phi_bar^T g: Eq. 28 with beta = 0), and the first mass moment it gives.
   const int q0 = free.q_offset(), nq = free.num_q();
   const SpMat KA = free.K_elastic().block(q0, q0, nq, nq);
-  Eigen::SimplicialLDLT<SpMat> ldlt(KA);
-  if (ldlt.info() != Eigen::Success)
+  Eigen::SimplicialLDLT<SpMat> ldlt;
+  if (nq > 0) ldlt.compute(KA);
+  if (nq > 0 && ldlt.info() != Eigen::Success)
     throw InputError(Where(spec), "members", "the appendage stiffness is singular: a member or point is not held by the reference body");
   const MassProperties mp = free.Mass();
   auto sagged_com = [&](const Vec3& g) {
+    if (nq == 0) return mp.center_of_mass;
     const Vec q = ldlt.solve(Vec(free.Phi_bar().transpose() * g));
     return Vec3(mp.center_of_mass + free.Phi_bar() * q / mp.mass);
   };

@@ -1,0 +1,2 @@
+scole_test(model_scole_test scole_test.cpp)
+scole_test(model_linearization_test linearization_test.cpp)
