@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+add_executable(scole_bench modal_bench.cpp)
+target_link_libraries(scole_bench PRIVATE scole::scole benchmark::benchmark)
+target_compile_definitions(scole_bench PRIVATE SCOLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+scole_target_warnings(scole_bench)
