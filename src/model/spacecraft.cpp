@@ -227,7 +227,7 @@ Spacecraft Spacecraft::Assemble(const ModelSpec& spec, const SuspensionGeometry*
   };
   for (const auto& m : spec.members)
     if (!is_suspension(m) || susp) group_index(m.group);
-  const int lumped_group = group_index("lumped masses");
+  const int lumped_group = group_index("lumped_masses");
 
   std::map<std::string, int> node_of_point;
   auto attached = [&](const std::string& p) {

@@ -81,7 +81,7 @@ class Spacecraft {
   MassProperties Mass() const;
   /// Mass properties of one reporting group ("body" for the reference body and its masses).
   MassProperties MassOfGroup(const std::string& group) const;
-  /// Reporting groups: the body name, then member groups in order, then "lumped masses".
+  /// Reporting groups: the body name, then member groups in order, then "lumped_masses".
   const std::vector<std::string>& groups() const { return groups_; }
   /// Kinetic-energy share of each reporting group in the hybrid mode shape x (sums to 1).
   Vec EnergyShares(const Vec& x) const;
