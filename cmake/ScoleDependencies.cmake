@@ -6,3 +6,5 @@ if(NOT TARGET yaml-cpp::yaml-cpp)
 endif()
 # Spectra (header-only, libspectra-dev): sparse shift-invert Lanczos for the lowest modes.
 find_path(SCOLE_SPECTRA_INCLUDE Spectra/SymGEigsShiftSolver.h REQUIRED)
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense
+             sunnonlinsolfixedpoint)

@@ -20,8 +20,13 @@ scole_module(core SOURCES core/error.cpp core/units.cpp DEPS Eigen3::Eigen)
 scole_module(fe SOURCES fe/beam_element.cpp fe/mesh.cpp fe/assembly.cpp fe/modal.cpp
              DEPS scole::core)
 target_include_directories(scole_fe SYSTEM PRIVATE ${SCOLE_SPECTRA_INCLUDE})
+scole_module(integrate SOURCES integrate/cvode_integrator.cpp
+             DEPS scole::core PRIVATE_DEPS SUNDIALS::cvode SUNDIALS::nvecserial
+                  SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint)
 scole_module(model SOURCES model/spacecraft.cpp model/statics.cpp model/modes.cpp
              DEPS scole::fe)
+scole_module(dynamics SOURCES dynamics/inertia_integrals.cpp
+             DEPS scole::model)
 scole_module(io SOURCES io/yaml_reader.cpp io/model_file.cpp io/json.cpp
              DEPS scole::model PRIVATE_DEPS yaml-cpp::yaml-cpp)
 scole_module(sim SOURCES sim/scenario_file.cpp sim/modal_job.cpp
@@ -29,4 +34,4 @@ scole_module(sim SOURCES sim/scenario_file.cpp sim/modal_job.cpp
 
 add_library(scole_scole INTERFACE)
 add_library(scole::scole ALIAS scole_scole)
-target_link_libraries(scole_scole INTERFACE scole::sim)
+target_link_libraries(scole_scole INTERFACE scole::sim scole::dynamics scole::integrate)

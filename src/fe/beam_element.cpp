@@ -95,6 +95,34 @@ Mat12 BeamElement::LocalGeometricStiffness(double N) const {
   return k;
 }
 
+Mat12 BeamElement::LocalRotaryMass() const {
+  const double c = section_.mass_per_length * length_ * section_.polar_gyration_sq / 6.0;
+  Mat12 m = Mat12::Zero();
+  m(3, 3) = m(9, 9) = 2 * c;
+  m(3, 9) = m(9, 3) = c;
+  return m;
+}
+
+Eigen::Matrix<double, 3, 12> BeamElement::Shape(double xi) const {
+  const double L = length_, x2 = xi * xi, x3 = x2 * xi;
+  const double H1 = 1 - 3 * x2 + 2 * x3, H2 = L * (xi - 2 * x2 + x3), H3 = 3 * x2 - 2 * x3,
+               H4 = L * (x3 - x2);
+  Eigen::Matrix<double, 3, 12> N = Eigen::Matrix<double, 3, 12>::Zero();
+  N(0, 0) = 1 - xi;
+  N(0, 6) = xi;
+  N(1, 1) = H1;
+  N(1, 5) = H2;
+  N(1, 7) = H3;
+  N(1, 11) = H4;
+  N(2, 2) = H1;
+  N(2, 4) = -H2;
+  N(2, 8) = H3;
+  N(2, 10) = -H4;
+  Mat12 T = Mat12::Zero();
+  for (int b = 0; b < 4; ++b) T.block<3, 3>(3 * b, 3 * b) = R_;
+  return R_.transpose() * N * T;
+}
+
 Mat12 BeamElement::ToGlobal(const Mat12& local) const {
   Mat12 T = Mat12::Zero();
   for (int b = 0; b < 4; ++b) T.block<3, 3>(3 * b, 3 * b) = R_;

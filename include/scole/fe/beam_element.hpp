@@ -43,11 +43,19 @@ class BeamElement {
   Mat12 Mass() const { return ToGlobal(LocalMass()); }
   Mat12 GeometricStiffness(double N) const { return ToGlobal(LocalGeometricStiffness(N)); }
 
+  /// Translation interpolation at xi = s/L in [0, 1], global frame: u(xi) = N(xi) d_e for the
+  /// 12 global element DOFs d_e (linear axial, Hermite-cubic bending).
+  Eigen::Matrix<double, 3, 12> Shape(double xi) const;
+  /// The part of Mass() that is not translation: the torsional inertia of the section.
+  /// Mass() == RotaryMass() + rho * integral of Shape^T Shape ds.
+  Mat12 RotaryMass() const { return ToGlobal(LocalRotaryMass()); }
+
   /// Axial force (tension positive) from the global nodal displacements: EA (u2 - u1) / L.
   double AxialForce(const Vec12& u_global) const;
 
  private:
   Mat12 ToGlobal(const Mat12& local) const;
+  Mat12 LocalRotaryMass() const;
   double length_;
   Mat3 R_;
   BeamSection section_;

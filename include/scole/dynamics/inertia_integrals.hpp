@@ -1,0 +1,36 @@
+#pragma once
+/// @file inertia_integrals.hpp
+/// The inertia integrals of Eqs. 3, 9, 13, 19 for the discretised appendage, exact for the
+/// Hermite/linear interpolation (Gauss quadrature of shape-function products), about the
+/// hybrid pivot (O in free flight). Every omega-dependent matrix of the paper is a fixed linear
+/// or quadratic form in omega of the component matrices below (docs/theory.md, Sec. 7):
+///   L_tilde_A(w) = -sum_i w_i W_i      (Eq. 9c, skew)
+///   L_bar_A(w)   = sum_kl ([w x]^2)_kl M_kl   (Eq. 9d, symmetric)
+///   int Phi^T (w x (w x b)) dm = sum_kl ([w x]^2)_kl a_kl
+#include <array>
+
+#include "scole/core/types.hpp"
+#include "scole/model/spacecraft.hpp"
+
+namespace scole::dynamics {
+
+struct InertiaIntegrals {
+  int n = 0;                   ///< appendage coordinates q
+  double m = 0;                ///< total mass, body + appendage
+  Vec3 S0 = Vec3::Zero();      ///< first moment about the pivot, undeformed (Eq. 3)
+  Mat3 J0 = Mat3::Zero();      ///< J_bar = int b b^T dm, undeformed (Eq. 13c)
+  Mat3 I0 = Mat3::Zero();      ///< inertia about the pivot incl. section torsional inertia
+  Mat Phi_bar;                 ///< 3 x n, int Phi dm (Eq. 9a)
+  Mat Phi_tilde;               ///< 3 x n, int [b x] Phi dm + section rotary coupling (Eq. 9b)
+  SpMat M_A;                   ///< n x n appendage mass matrix (Eq. 9e)
+  SpMat K_A;                   ///< n x n appendage stiffness (Eq. 13a)
+  std::array<SpMat, 9> M_kl;   ///< int Phi_k^T Phi_l dm, index 3k+l, translation components
+  std::array<Vec, 9> a_kl;     ///< int b_k Phi_l dm as n-vectors: a_kl . q = int b_k u_l dm
+  std::array<double, 9> c_kl{};  ///< int b_k b_l dm over the appendage (its part of J0)
+  std::array<SpMat, 3> W;      ///< W_i = sum_kl eps_ikl M_kl (skew): int u x u' dm = [q^T W_i q']
+};
+
+/// Builds the integrals of a free (unsuspended) Spacecraft about its frame origin O.
+InertiaIntegrals ComputeInertiaIntegrals(const model::Spacecraft& sc);
+
+}  // namespace scole::dynamics

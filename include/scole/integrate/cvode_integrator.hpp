@@ -1,0 +1,69 @@
+#pragma once
+/// @file cvode_integrator.hpp
+/// SUNDIALS CVODE behind a small interface: an ODE y' = f(t, y) written into preallocated
+/// storage, tolerances and method from a config struct, every CVODE flag turned into a named
+/// result. CVODE's types never appear here.
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "scole/core/types.hpp"
+
+namespace scole::integrate {
+
+/// The system to integrate. Rhs must not allocate (it is called thousands of times per run);
+/// it may return false to report a recoverable failure (CVODE retries with a smaller step).
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+  virtual int size() const = 0;
+  virtual bool Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> ydot) = 0;
+};
+
+enum class Method { kBdf, kAdams };
+
+/// Options (the `solver` section of a scenario).
+struct CvodeOptions {
+  Method method = Method::kBdf;  ///< BDF + dense Newton for stiff FE models; Adams + fixed point otherwise
+  double rtol = 1e-8;
+  double atol = 1e-10;
+  long max_steps = 1000000;      ///< per output interval
+  double max_step = 0;           ///< 0: no limit [s]
+  /// Throws InputError naming the bad option.
+  void Validate() const;
+};
+
+/// CVODE's counters after a run (CVodeGetNum*).
+struct CvodeStats {
+  long steps = 0, rhs_evals = 0, jac_evals = 0, lin_setups = 0, error_test_fails = 0,
+       nonlin_iters = 0, nonlin_conv_fails = 0;
+  double last_step = 0;
+};
+
+/// The outcome of Integrate: ok, or the CVODE flag's name and the last time reached.
+struct IntegrationResult {
+  bool ok = true;
+  std::string flag;        ///< e.g. "CV_TOO_MUCH_WORK"; empty when ok
+  std::string message;     ///< CVODE's own message, if any
+  double last_good_time = 0;
+};
+
+class CvodeIntegrator {
+ public:
+  CvodeIntegrator(OdeSystem& system, const CvodeOptions& options);
+  ~CvodeIntegrator();
+  CvodeIntegrator(const CvodeIntegrator&) = delete;
+  CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
+
+  /// Integrates from (t0, y0) through each time in `outputs` (ascending, > t0), calling
+  /// `on_output(t, y)` at each. Stops at the first failure and says why.
+  IntegrationResult Integrate(double t0, const Vec& y0, const std::vector<double>& outputs,
+                              const std::function<void(double, const Vec&)>& on_output);
+  CvodeStats stats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace scole::integrate

@@ -1,0 +1,117 @@
+#include "scole/dynamics/inertia_integrals.hpp"
+
+#include <cassert>
+
+#include "scole/fe/assembly.hpp"
+#include "scole/math/skew.hpp"
+
+namespace scole::dynamics {
+namespace {
+
+// 4-point Gauss-Legendre on [0, 1]: exact for the degree-6 products of cubic shapes.
+constexpr double kGx[4] = {0.0694318442029737, 0.3300094782075719, 0.6699905217924281,
+                           0.9305681557970263};
+constexpr double kGw[4] = {0.1739274225687269, 0.3260725774312731, 0.3260725774312731,
+                           0.1739274225687269};
+
+constexpr int Eps(int i, int k, int l) {
+  return (i == k || k == l || i == l) ? 0 : (((k - i + 3) % 3 == 1) ? 1 : -1);
+}
+
+}  // namespace
+
+InertiaIntegrals ComputeInertiaIntegrals(const model::Spacecraft& sc) {
+  assert(!sc.suspended());
+  const fe::Mesh& mesh = sc.mesh();
+  const int nf = sc.num_full();
+  const Vec3 pivot = sc.pivot();
+  // Component mass matrices over the full DOFs (elements + structure point masses).
+  std::array<std::vector<Triplet>, 9> t;
+  std::vector<Triplet> trot;
+  for (const auto& e : mesh.elements) {
+    const auto d = fe::ElementDofs(e);
+    const double rhoL = e.beam.section().mass_per_length * e.beam.length();
+    std::array<fe::Mat12, 9> me;
+    for (auto& x : me) x.setZero();
+    for (int g = 0; g < 4; ++g) {
+      const Eigen::Matrix<double, 3, 12> N = e.beam.Shape(kGx[g]);
+      for (int k = 0; k < 3; ++k)
+        for (int l = 0; l < 3; ++l) me[3 * k + l] += (rhoL * kGw[g]) * N.row(k).transpose() * N.row(l);
+    }
+    for (int kl = 0; kl < 9; ++kl)
+      for (int r = 0; r < 12; ++r)
+        for (int c = 0; c < 12; ++c)
+          if (me[kl](r, c) != 0.0) t[kl].emplace_back(d[r], d[c], me[kl](r, c));
+    const fe::Mat12 mr = e.beam.RotaryMass();
+    for (int r = 0; r < 12; ++r)
+      for (int c = 0; c < 12; ++c)
+        if (mr(r, c) != 0.0) trot.emplace_back(d[r], d[c], mr(r, c));
+  }
+  // A point mass: Phi_k picks translation k of its node, so M_kl has m at (k, l).
+  for (const auto& p : mesh.point_masses)
+    for (int k = 0; k < 3; ++k)
+      for (int l = 0; l < 3; ++l) t[3 * k + l].emplace_back(6 * p.node + k, 6 * p.node + l, p.mass);
+
+  // Positions b (from the pivot) as a full vector: the linear position field is exactly the
+  // interpolation of nodal positions with zero nodal rotations. Rigid rotation field: R.
+  Vec pb = Vec::Zero(nf);
+  Mat Rrot = Mat::Zero(nf, 3);
+  for (int i = 0; i < mesh.num_nodes(); ++i) {
+    const auto role = sc.roles()[i];
+    if (role != model::NodeRole::kAppendage && role != model::NodeRole::kBodyAttached) continue;
+    pb.segment<3>(6 * i) = mesh.nodes[i] - pivot;
+    Rrot.block<3, 3>(6 * i + 3, 0).setIdentity();
+  }
+  const SpMat Pq = sc.T_deform().middleCols(sc.q_offset(), sc.num_q());
+
+  InertiaIntegrals I;
+  I.n = sc.num_q();
+  SpMat Mrot(nf, nf);
+  Mrot.setFromTriplets(trot.begin(), trot.end());
+  SpMat Mtrans(nf, nf);
+  for (int kl = 0; kl < 9; ++kl) {
+    SpMat Mf(nf, nf);
+    Mf.setFromTriplets(t[kl].begin(), t[kl].end());
+    I.M_kl[kl] = Pq.transpose() * Mf * Pq;
+    I.a_kl[kl] = Pq.transpose() * (Mf.transpose() * pb);  // int b_k Phi_l: pb^T M_kl Pq
+    I.c_kl[kl] = pb.dot(Mf * pb);
+    if (kl % 4 == 0) Mtrans += Mf;
+  }
+  for (int i = 0; i < 3; ++i) {
+    I.W[i] = SpMat(I.n, I.n);
+    for (int k = 0; k < 3; ++k)
+      for (int l = 0; l < 3; ++l)
+        if (Eps(i, k, l) != 0) I.W[i] += double(Eps(i, k, l)) * I.M_kl[3 * k + l];
+  }
+  I.M_A = Pq.transpose() * (Mtrans + Mrot) * Pq;
+  I.K_A = sc.K_elastic().block(sc.q_offset(), sc.q_offset(), I.n, I.n);
+
+  // Appendage sums: mass, first moment, second moments; then the body's.
+  Mat E3 = Mat::Zero(nf, 3);
+  for (int i = 0; i < mesh.num_nodes(); ++i)
+    if (sc.roles()[i] == model::NodeRole::kAppendage || sc.roles()[i] == model::NodeRole::kBodyAttached)
+      E3.block<3, 3>(6 * i, 0).setIdentity();
+  const Mat3 m3 = E3.transpose() * (Mtrans * E3);
+  const Vec3 s_app = E3.transpose() * (Mtrans * pb);
+  Mat3 J_app;
+  for (int k = 0; k < 3; ++k)
+    for (int l = 0; l < 3; ++l) J_app(k, l) = I.c_kl[3 * k + l];
+  const model::MassProperties body = sc.MassOfGroup(sc.groups()[0]);
+  const Vec3 cb = body.center_of_mass - pivot;
+  I.m = body.mass + m3(0, 0);
+  I.S0 = body.mass * cb + s_app;
+  // int b b^T over the body: m c c^T + (tr(I_c)/2) 1 - I_c (second moment about the centre).
+  const Mat3 J_body = body.mass * cb * cb.transpose() +
+                      0.5 * body.inertia_com.trace() * Mat3::Identity() - body.inertia_com;
+  I.J0 = J_body + J_app;
+  I.I0 = I.J0.trace() * Mat3::Identity() - I.J0 + Rrot.transpose() * (Mrot * Rrot);
+  I.Phi_bar = E3.transpose() * (Mtrans * Pq);
+  I.Phi_tilde = Rrot.transpose() * (Mrot * Pq);
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k)
+      for (int l = 0; l < 3; ++l)
+        if (Eps(i, k, l) != 0) I.Phi_tilde.row(i) += double(Eps(i, k, l)) * I.a_kl[3 * k + l].transpose();
+  return I;
+}
+
+}  // namespace scole::dynamics

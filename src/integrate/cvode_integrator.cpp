@@ -1,0 +1,131 @@
+#include "scole/integrate/cvode_integrator.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <cmath>
+
+#include "scole/core/error.hpp"
+
+namespace scole::integrate {
+
+void CvodeOptions::Validate() const {
+  auto bad = [](const char* key, double v, const char* allowed) {
+    throw InputError({}, std::string("solver.") + key, "out of range", std::to_string(v), allowed);
+  };
+  if (!(rtol > 0 && rtol < 1)) bad("rtol", rtol, "0 < rtol < 1");
+  if (!(atol > 0)) bad("atol", atol, "atol > 0");
+  if (max_steps < 1) bad("max_steps", static_cast<double>(max_steps), "an integer >= 1");
+  if (max_step < 0) bad("max_step", max_step, "0 (no limit) or a positive time");
+}
+
+struct CvodeIntegrator::Impl {
+  OdeSystem& system;
+  CvodeOptions options;
+  SUNContext ctx = nullptr;
+  void* mem = nullptr;
+  N_Vector y = nullptr;
+  SUNMatrix A = nullptr;
+  SUNLinearSolver LS = nullptr;
+  SUNNonlinearSolver NLS = nullptr;
+  std::string last_message;
+  int n;
+
+  static int Rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
+    auto* self = static_cast<Impl*>(user);
+    const Eigen::Map<const Vec> ym(N_VGetArrayPointer(y), self->n);
+    Eigen::Map<Vec> dm(N_VGetArrayPointer(ydot), self->n);
+    if (!self->system.Rhs(t, ym, dm)) return 1;  // recoverable
+    for (int i = 0; i < self->n; ++i)
+      if (!std::isfinite(dm[i])) return 1;
+    return 0;
+  }
+  static void ErrHandler(int, const char*, const char*, char* msg, void* user) {
+    static_cast<Impl*>(user)->last_message = msg;
+  }
+
+  Impl(OdeSystem& s, const CvodeOptions& o) : system(s), options(o), n(s.size()) {
+    if (SUNContext_Create(nullptr, &ctx) != 0) throw NumericalError("SUNContext_Create failed");
+    y = N_VNew_Serial(n, ctx);
+    mem = CVodeCreate(o.method == Method::kBdf ? CV_BDF : CV_ADAMS, ctx);
+    if (!y || !mem) throw NumericalError("CVODE allocation failed", "CV_MEM_FAIL");
+    CVodeSetErrHandlerFn(mem, &ErrHandler, this);
+    N_VConst(0.0, y);
+    Check(CVodeInit(mem, &Rhs, 0.0, y), "CVodeInit");
+    Check(CVodeSetUserData(mem, this), "CVodeSetUserData");
+    Check(CVodeSStolerances(mem, o.rtol, o.atol), "CVodeSStolerances");
+    Check(CVodeSetMaxNumSteps(mem, o.max_steps), "CVodeSetMaxNumSteps");
+    if (o.max_step > 0) Check(CVodeSetMaxStep(mem, o.max_step), "CVodeSetMaxStep");
+    if (o.method == Method::kBdf) {
+      A = SUNDenseMatrix(n, n, ctx);
+      LS = SUNLinSol_Dense(y, A, ctx);
+      Check(CVodeSetLinearSolver(mem, LS, A), "CVodeSetLinearSolver");
+    } else {
+      NLS = SUNNonlinSol_FixedPoint(y, 0, ctx);
+      Check(CVodeSetNonlinearSolver(mem, NLS), "CVodeSetNonlinearSolver");
+    }
+  }
+  ~Impl() {
+    if (mem) CVodeFree(&mem);
+    if (LS) SUNLinSolFree(LS);
+    if (A) SUNMatDestroy(A);
+    if (NLS) SUNNonlinSolFree(NLS);
+    if (y) N_VDestroy(y);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+  void Check(int flag, const char* what) {
+    if (flag < 0)
+      throw NumericalError(std::string(what) + " failed: " + last_message, CVodeGetReturnFlagName(flag));
+  }
+};
+
+CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const CvodeOptions& options)
+    : impl_(std::make_unique<Impl>(system, options)) {}
+CvodeIntegrator::~CvodeIntegrator() = default;
+
+IntegrationResult CvodeIntegrator::Integrate(double t0, const Vec& y0, const std::vector<double>& outputs,
+                                             const std::function<void(double, const Vec&)>& on_output) {
+  Impl& m = *impl_;
+  Eigen::Map<Vec>(N_VGetArrayPointer(m.y), m.n) = y0;
+  m.Check(CVodeReInit(m.mem, t0, m.y), "CVodeReInit");
+  IntegrationResult r;
+  r.last_good_time = t0;
+  Vec out(m.n);
+  for (double tout : outputs) {
+    sunrealtype t = t0;
+    const int flag = CVode(m.mem, tout, m.y, &t, CV_NORMAL);
+    if (flag < 0) {
+      r.ok = false;
+      r.flag = CVodeGetReturnFlagName(flag);
+      r.message = m.last_message;
+      sunrealtype tcur = t;
+      CVodeGetCurrentTime(m.mem, &tcur);
+      r.last_good_time = tcur;
+      return r;
+    }
+    r.last_good_time = t;
+    out = Eigen::Map<const Vec>(N_VGetArrayPointer(m.y), m.n);
+    if (on_output) on_output(t, out);
+  }
+  return r;
+}
+
+CvodeStats CvodeIntegrator::stats() const {
+  CvodeStats s;
+  void* mem = impl_->mem;
+  CVodeGetNumSteps(mem, &s.steps);
+  CVodeGetNumRhsEvals(mem, &s.rhs_evals);
+  CVodeGetNumLinSolvSetups(mem, &s.lin_setups);
+  CVodeGetNumErrTestFails(mem, &s.error_test_fails);
+  CVodeGetNumNonlinSolvIters(mem, &s.nonlin_iters);
+  CVodeGetNumNonlinSolvConvFails(mem, &s.nonlin_conv_fails);
+  if (impl_->LS) CVodeGetNumJacEvals(mem, &s.jac_evals);
+  CVodeGetLastStep(mem, &s.last_step);
+  return s;
+}
+
+}  // namespace scole::integrate

@@ -1,0 +1,1 @@
+scole_test(dynamics_inertia_test inertia_integrals_test.cpp)
