@@ -25,8 +25,8 @@ scole_module(integrate SOURCES integrate/cvode_integrator.cpp
                   SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint)
 scole_module(model SOURCES model/spacecraft.cpp model/statics.cpp model/modes.cpp
              DEPS scole::fe)
-scole_module(dynamics SOURCES dynamics/inertia_integrals.cpp
-             DEPS scole::model)
+scole_module(dynamics SOURCES dynamics/inertia_integrals.cpp dynamics/nonlinear_free.cpp
+             DEPS scole::model scole::integrate)
 scole_module(io SOURCES io/yaml_reader.cpp io/model_file.cpp io/json.cpp
              DEPS scole::model PRIVATE_DEPS yaml-cpp::yaml-cpp)
 scole_module(sim SOURCES sim/scenario_file.cpp sim/modal_job.cpp

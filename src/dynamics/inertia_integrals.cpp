@@ -3,6 +3,7 @@
 #include <cassert>
 
 #include "scole/fe/assembly.hpp"
+#include "scole/fe/modal.hpp"
 #include "scole/math/skew.hpp"
 
 namespace scole::dynamics {
@@ -112,6 +113,27 @@ InertiaIntegrals ComputeInertiaIntegrals(const model::Spacecraft& sc) {
       for (int l = 0; l < 3; ++l)
         if (Eps(i, k, l) != 0) I.Phi_tilde.row(i) += double(Eps(i, k, l)) * I.a_kl[3 * k + l].transpose();
   return I;
+}
+
+Mat ClampedAppendageModes(const InertiaIntegrals& ii, int count) {
+  const fe::ModalResult r = fe::LowestModes(ii.K_A, ii.M_A, count, -1e-6);
+  return r.eigenvectors;
+}
+
+InertiaIntegrals Project(const InertiaIntegrals& ii, const Mat& X) {
+  InertiaIntegrals p = ii;
+  p.n = static_cast<int>(X.cols());
+  auto proj = [&](const SpMat& M) { return SpMat(Mat(X.transpose() * (M * X)).sparseView()); };
+  p.M_A = proj(ii.M_A);
+  p.K_A = proj(ii.K_A);
+  for (int kl = 0; kl < 9; ++kl) {
+    p.M_kl[kl] = proj(ii.M_kl[kl]);
+    p.a_kl[kl] = X.transpose() * ii.a_kl[kl];
+  }
+  for (int i = 0; i < 3; ++i) p.W[i] = proj(ii.W[i]);
+  p.Phi_bar = ii.Phi_bar * X;
+  p.Phi_tilde = ii.Phi_tilde * X;
+  return p;
 }
 
 }  // namespace scole::dynamics

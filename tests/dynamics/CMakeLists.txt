@@ -1,1 +1,2 @@
 scole_test(dynamics_inertia_test inertia_integrals_test.cpp)
+scole_test(dynamics_nonlinear_free_test nonlinear_free_test.cpp)

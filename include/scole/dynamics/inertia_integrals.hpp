@@ -33,4 +33,13 @@ struct InertiaIntegrals {
 /// Builds the integrals of a free (unsuspended) Spacecraft about its frame origin O.
 InertiaIntegrals ComputeInertiaIntegrals(const model::Spacecraft& sc);
 
+/// The lowest `count` modes of the appendage clamped to the body, K_A x = w^2 M_A x, as
+/// columns of an n x count matrix (X^T M_A X = 1): the admissible functions of Eq. 7.
+Mat ClampedAppendageModes(const InertiaIntegrals& ii, int count);
+
+/// The integrals for the coordinates q = X eta (Galerkin projection onto the columns of X):
+/// every matrix M becomes X^T M X, every vector a becomes X^T a, every 3 x n block B becomes
+/// B X. Exact for the subspace; the equations keep their form.
+InertiaIntegrals Project(const InertiaIntegrals& ii, const Mat& X);
+
 }  // namespace scole::dynamics
