@@ -1,5 +1,6 @@
 #include "scole/dynamics/inertia_integrals.hpp"
 
+#include <Eigen/SparseCholesky>
 #include <cassert>
 
 #include "scole/fe/assembly.hpp"
@@ -112,6 +113,27 @@ InertiaIntegrals ComputeInertiaIntegrals(const model::Spacecraft& sc) {
     for (int k = 0; k < 3; ++k)
       for (int l = 0; l < 3; ++l)
         if (Eps(i, k, l) != 0) I.Phi_tilde.row(i) += double(Eps(i, k, l)) * I.a_kl[3 * k + l].transpose();
+  // Consistent stiffening basis: static member forces under the 12 unit inertial loads.
+  if (I.n > 0) {
+    Eigen::SimplicialLDLT<SpMat> ldlt(I.K_A);
+    const int pairs[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
+    Vec trace_a = I.a_kl[0] + I.a_kl[4] + I.a_kl[8];
+    for (int b = 0; b < 12; ++b) {
+      Vec load;
+      if (b < 3) load = -I.Phi_bar.row(b).transpose();
+      else if (b < 6) load = -I.Phi_tilde.row(b - 3).transpose();
+      else {
+        const int k = pairs[b - 6][0], l = pairs[b - 6][1];
+        // sum_kl D_kl a_kl with D = |w|^2 1 - w w^T, the part multiplying w_k w_l.
+        load = (k == l) ? Vec(trace_a - I.a_kl[4 * k]) : Vec(-(I.a_kl[3 * k + l] + I.a_kl[3 * l + k]));
+      }
+      const Vec us = ldlt.solve(load);
+      const std::vector<double> N = fe::ElementAxialForces(mesh, Pq * us);
+      I.KG_basis[b] = Pq.transpose() * fe::AssembleGeometricStiffness(mesh, N, nf) * Pq;
+    }
+  } else {
+    for (auto& K : I.KG_basis) K = SpMat(0, 0);
+  }
   return I;
 }
 
@@ -131,6 +153,7 @@ InertiaIntegrals Project(const InertiaIntegrals& ii, const Mat& X) {
     p.a_kl[kl] = X.transpose() * ii.a_kl[kl];
   }
   for (int i = 0; i < 3; ++i) p.W[i] = proj(ii.W[i]);
+  for (int b = 0; b < 12; ++b) p.KG_basis[b] = proj(ii.KG_basis[b]);
   p.Phi_bar = ii.Phi_bar * X;
   p.Phi_tilde = ii.Phi_tilde * X;
   return p;

@@ -28,6 +28,11 @@ struct InertiaIntegrals {
   std::array<Vec, 9> a_kl;     ///< int b_k Phi_l dm as n-vectors: a_kl . q = int b_k u_l dm
   std::array<double, 9> c_kl{};  ///< int b_k b_l dm over the appendage (its part of J0)
   std::array<SpMat, 3> W;      ///< W_i = sum_kl eps_ikl M_kl (skew): int u x u' dm = [q^T W_i q']
+  /// Geometric stiffness of the member forces that unit inertial loads of a rigid motion
+  /// produce in the clamped appendage (consistent stiffening, docs/theory.md Sec. 8), for the
+  /// basis [a_O x, y, z | w-dot x, y, z | w0^2, w1^2, w2^2, w0 w1, w0 w2, w1 w2]
+  /// (coefficients: StiffeningCoefficients in first_order.hpp).
+  std::array<SpMat, 12> KG_basis;
 };
 
 /// Builds the integrals of a free (unsuspended) Spacecraft about its frame origin O.

@@ -1,0 +1,103 @@
+#pragma once
+/// @file first_order.hpp
+/// The first-order perturbation equations of a free spacecraft about a rigid maneuver
+/// (Eqs. 45, 50-51): M x'' + G(t) x' + (K_S(t) + K_NS(t)) x = F*(t), x = [R_1 | beta | q]
+/// (R_1 and beta in the reference body frame, Eq. 42, 37). Derived in docs/theory.md, Sec. 8,
+/// by linearising the equations of nonlinear_free.hpp about q = 0 and the rigid motion
+/// (V_0, omega_0)(t); the same discrete Lagrangian, so the two agree to second order.
+///
+/// The operator form Residual() is what time stepping uses (no matrix is assembled, nothing
+/// allocated); Assemble() builds the matrices for export and eigenvalues.
+#include <Eigen/Cholesky>
+#include <array>
+#include <functional>
+
+#include "scole/dynamics/inertia_integrals.hpp"
+#include "scole/integrate/cvode_integrator.hpp"
+
+namespace scole::dynamics {
+
+/// The rigid (zero-order) motion at one instant, body frame: velocity of O and its rate,
+/// angular velocity and acceleration.
+struct ReferenceMotion {
+  Vec3 V = Vec3::Zero(), dV = Vec3::Zero();
+  Vec3 w = Vec3::Zero(), dw = Vec3::Zero();
+};
+
+enum class Stiffening {
+  kConventional,  ///< no preload from the maneuver's inertial loads
+  kConsistent,    ///< K_G of the member forces the inertial loads produce (quadratic in w)
+};
+
+class FirstOrderFree {
+ public:
+  FirstOrderFree(const InertiaIntegrals& ii, Stiffening stiffening);
+
+  int dof() const { return 6 + n_; }
+  int n() const { return n_; }
+  /// The constant mass matrix (Eq. 51c).
+  const Mat& M() const { return M_; }
+
+  /// r = M x'' + G x' + K x for the reference at this instant (the left side of Eq. 50).
+  void Residual(const ReferenceMotion& ref, const Eigen::Ref<const Vec>& x, const Eigen::Ref<const Vec>& xd,
+                const Eigen::Ref<const Vec>& xdd, Eigen::Ref<Vec> r) const;
+  /// The maneuver's disturbance on the elastic coordinates (Q_0 of Eq. 46c): inertial loads of
+  /// the frame's acceleration (translational, tangential, centrifugal), size n.
+  void Disturbance(const ReferenceMotion& ref, Eigen::Ref<Vec> Q0) const;
+  /// The three parts of Q_0 separately: translational, tangential, centrifugal (Fig. 8b).
+  std::array<Vec, 3> DisturbanceParts(const ReferenceMotion& ref) const;
+
+  struct Matrices {
+    Mat M, G, K_S, K_NS;  ///< G skew; K_S symmetric; K_NS: the omega_0-dot terms + circulatory part
+  };
+  /// Assembles the matrices at this instant (Eqs. 51c, e, f, g).
+  Matrices Assemble(const ReferenceMotion& ref) const;
+
+  const InertiaIntegrals& integrals() const { return I_; }
+
+ private:
+  void ConsistentStiffness(const ReferenceMotion& ref, SpMat& K) const;
+  const InertiaIntegrals& I_;
+  Stiffening stiffening_;
+  int n_;
+  Mat M_;
+  // Consistent stiffening: K_G of the static member forces for unit inertial loads,
+  // basis [a_O (3) | w-dot (3) | w_k w_l, k <= l (6)].
+  std::array<SpMat, 12> KG_basis_;
+  // Workspace.
+  mutable Vec tq_, tq2_;
+  mutable SpMat Kgeo_;
+};
+
+/// Coefficients of the 12 stiffening basis loads for a reference motion: a_O = V' + w x V,
+/// w-dot, and the products w_k w_l (k <= l; off-diagonal ones counted twice).
+std::array<double, 12> StiffeningCoefficients(const ReferenceMotion& ref);
+
+}  // namespace scole::dynamics
+
+namespace scole::dynamics {
+
+/// Eq. 50 as a first-order ODE for CVODE: y = [x | x'], x'' = M^{-1} (F* - G x' - K x).
+/// The reference motion and the forcing come from callbacks (allocation-free, called inside
+/// the right-hand side). F* defaults to [0 | 0 | Q_0] (the maneuver's disturbance).
+class FirstOrderOde : public integrate::OdeSystem {
+ public:
+  using ReferenceFn = std::function<void(double t, ReferenceMotion& ref)>;
+  /// Adds the applied perturbation forces [F_1 | M_1 | Q_1] at time t to `f` (size dof).
+  using ForceFn = std::function<void(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> f)>;
+
+  FirstOrderOde(const FirstOrderFree& eq, ReferenceFn reference, bool include_disturbance,
+                ForceFn forces = {});
+  int size() const override { return 2 * eq_.dof(); }
+  bool Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> ydot) override;
+
+ private:
+  const FirstOrderFree& eq_;
+  ReferenceFn reference_;
+  bool disturbance_;
+  ForceFn forces_;
+  Eigen::LLT<Mat> Mllt_;
+  Vec zero_, r_, f_;
+};
+
+}  // namespace scole::dynamics

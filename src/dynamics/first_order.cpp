@@ -1,0 +1,210 @@
+#include "scole/dynamics/first_order.hpp"
+
+#include "scole/math/skew.hpp"
+
+namespace scole::dynamics {
+namespace {
+constexpr int kPairs[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
+}
+
+std::array<double, 12> StiffeningCoefficients(const ReferenceMotion& ref) {
+  std::array<double, 12> c{};
+  const Vec3 aO = ref.dV + ref.w.cross(ref.V);
+  for (int i = 0; i < 3; ++i) {
+    c[i] = aO[i];
+    c[3 + i] = ref.dw[i];
+  }
+  for (int p = 0; p < 6; ++p) c[6 + p] = ref.w[kPairs[p][0]] * ref.w[kPairs[p][1]];
+  return c;
+}
+
+FirstOrderFree::FirstOrderFree(const InertiaIntegrals& ii, Stiffening stiffening)
+    : I_(ii), stiffening_(stiffening), n_(ii.n) {
+  const int N = dof();
+  M_ = Mat::Zero(N, N);
+  M_.block<3, 3>(0, 0) = I_.m * Mat3::Identity();
+  M_.block<3, 3>(0, 3) = -math::Cross(I_.S0);
+  M_.block<3, 3>(3, 0) = math::Cross(I_.S0);
+  M_.block<3, 3>(3, 3) = I_.I0;
+  M_.block(0, 6, 3, n_) = I_.Phi_bar;
+  M_.block(3, 6, 3, n_) = I_.Phi_tilde;
+  M_.block(6, 0, n_, 3) = I_.Phi_bar.transpose();
+  M_.block(6, 3, n_, 3) = I_.Phi_tilde.transpose();
+  M_.block(6, 6, n_, n_) = Mat(I_.M_A);
+  tq_.resize(n_);
+  tq2_.resize(n_);
+}
+
+void FirstOrderFree::ConsistentStiffness(const ReferenceMotion& ref, SpMat& K) const {
+  const auto c = StiffeningCoefficients(ref);
+  K = c[0] * I_.KG_basis[0];
+  for (int b = 1; b < 12; ++b)
+    if (c[b] != 0.0) K += c[b] * I_.KG_basis[b];
+}
+
+// d(I(q)) w for the first-order inertia change: dJ_kl = (a_kl + a_lk) . q,
+// I1 = tr(dJ) 1 - dJ.
+static Vec3 InertiaChangeTimes(const InertiaIntegrals& I, const Eigen::Ref<const Vec>& q, const Vec3& w) {
+  Mat3 dJ;
+  for (int k = 0; k < 3; ++k)
+    for (int l = 0; l < 3; ++l) dJ(k, l) = I.a_kl[3 * k + l].dot(q) + I.a_kl[3 * l + k].dot(q);
+  return dJ.trace() * w - dJ * w;
+}
+
+void FirstOrderFree::Residual(const ReferenceMotion& ref, const Eigen::Ref<const Vec>& x,
+                              const Eigen::Ref<const Vec>& xd, const Eigen::Ref<const Vec>& xdd,
+                              Eigen::Ref<Vec> r) const {
+  const Vec3 &V0 = ref.V, &w0 = ref.w, &dV0 = ref.dV, &dw0 = ref.dw;
+  const Vec3 R1 = x.head<3>(), b = x.segment<3>(3);
+  const Vec3 R1d = xd.head<3>(), bd = xd.segment<3>(3);
+  const Vec3 R1dd = xdd.head<3>(), bdd = xdd.segment<3>(3);
+  const auto q = x.tail(n_), qd = xd.tail(n_), qdd = xdd.tail(n_);
+  const double m = I_.m;
+  const Vec3& S0 = I_.S0;
+
+  // Perturbed velocities (Eqs. 38b, 42 differentiated in the body frame).
+  const Vec3 dV = R1d + w0.cross(R1) + V0.cross(b);
+  const Vec3 dw = bd + w0.cross(b);
+  const Vec3 dVd = R1dd + dw0.cross(R1) + w0.cross(R1d) + dV0.cross(b) + V0.cross(bd);
+  const Vec3 dwd = bdd + dw0.cross(b) + w0.cross(bd);
+  Vec3 Pq, Pqd, Pqdd, Tqd, Tqdd;
+  Pq.noalias() = I_.Phi_bar * q;
+  Pqd.noalias() = I_.Phi_bar * qd;
+  Pqdd.noalias() = I_.Phi_bar * qdd;
+  Tqd.noalias() = I_.Phi_tilde * qd;
+  Tqdd.noalias() = I_.Phi_tilde * qdd;
+  const Vec3 p0 = m * V0 + w0.cross(S0);
+  const Vec3 h0 = S0.cross(V0) + I_.I0 * w0;
+
+  // Translation: d/dt dp + w0 x dp + dw x p0, dp = m dV + dw x S0 + w0 x Phi q + Phi q'.
+  const Vec3 dp = m * dV + dw.cross(S0) + w0.cross(Pq) + Pqd;
+  const Vec3 dpd = m * dVd + dwd.cross(S0) + dw0.cross(Pq) + w0.cross(Pqd) + Pqdd;
+  r.head<3>() = dpd + w0.cross(dp) + dw.cross(p0);
+
+  // Rotation: d/dt dh + w0 x dh + dw x h0 + V0 x dp + dV x p0,
+  // dh = Phi q x V0 + S0 x dV + I1(q) w0 + I0 dw + Phi_tilde q'.
+  const Vec3 dh = Pq.cross(V0) + S0.cross(dV) + InertiaChangeTimes(I_, q, w0) + I_.I0 * dw + Tqd;
+  const Vec3 dhd = Pqd.cross(V0) + Pq.cross(dV0) + S0.cross(dVd) + InertiaChangeTimes(I_, qd, w0) +
+                   InertiaChangeTimes(I_, q, dw0) + I_.I0 * dwd + Tqdd;
+  r.segment<3>(3) = dhd + w0.cross(dh) + dw.cross(h0) + V0.cross(dp) + dV.cross(p0);
+
+  // Elastic: d/dt dpi - d(dT/dq) + K_A q, with
+  //   dpi = Phi^T dV + Phi_t^T dw + L_t(w0) q + M_A q',   L_t(w) q = -sum_i w_i W_i q
+  //   d(dT/dq) = Phi^T (dV x w0 + V0 x dw) + sum_kl dD_kl a_kl + sum_kl D_kl(w0) M_kl q
+  //              + sum_i w0_i W_i q'
+  auto rq = r.tail(n_);
+  rq.noalias() = I_.Phi_bar.transpose() * (dVd - dV.cross(w0) - V0.cross(dw));
+  rq.noalias() += I_.Phi_tilde.transpose() * dwd;
+  rq.noalias() += I_.M_A * qdd;
+  rq.noalias() += I_.K_A * q;
+  for (int i = 0; i < 3; ++i) {
+    tq_.noalias() = I_.W[i] * q;
+    rq -= dw0[i] * tq_;
+    tq_.noalias() = I_.W[i] * qd;
+    rq -= (2 * w0[i]) * tq_;  // L_t(w0) q' from dpi, and - sum w0_i W_i q' from dT/dq
+  }
+  const double w2 = w0.squaredNorm(), wdw = w0.dot(dw);
+  for (int k = 0; k < 3; ++k)
+    for (int l = 0; l < 3; ++l) {
+      const double D = (k == l ? w2 : 0.0) - w0[k] * w0[l];
+      const double dD = (k == l ? 2 * wdw : 0.0) - w0[k] * dw[l] - dw[k] * w0[l];
+      if (dD != 0.0) rq -= dD * I_.a_kl[3 * k + l];
+      if (D != 0.0) {
+        tq_.noalias() = I_.M_kl[3 * k + l] * q;
+        rq -= D * tq_;
+      }
+    }
+  if (stiffening_ == Stiffening::kConsistent && n_ > 0) {
+    const auto c = StiffeningCoefficients(ref);
+    for (int bi = 0; bi < 12; ++bi)
+      if (c[bi] != 0.0) {
+        tq_.noalias() = I_.KG_basis[bi] * q;
+        rq += c[bi] * tq_;
+      }
+  }
+}
+
+std::array<Vec, 3> FirstOrderFree::DisturbanceParts(const ReferenceMotion& ref) const {
+  std::array<Vec, 3> parts;
+  const Vec3 aO = ref.dV + ref.w.cross(ref.V);
+  parts[0] = -(I_.Phi_bar.transpose() * aO);
+  parts[1] = -(I_.Phi_tilde.transpose() * ref.dw);
+  parts[2] = Vec::Zero(n_);
+  const double w2 = ref.w.squaredNorm();
+  for (int k = 0; k < 3; ++k)
+    for (int l = 0; l < 3; ++l) {
+      const double D = (k == l ? w2 : 0.0) - ref.w[k] * ref.w[l];
+      if (D != 0.0) parts[2] += D * I_.a_kl[3 * k + l];
+    }
+  return parts;
+}
+
+void FirstOrderFree::Disturbance(const ReferenceMotion& ref, Eigen::Ref<Vec> Q0) const {
+  const Vec3 aO = ref.dV + ref.w.cross(ref.V);
+  Q0.noalias() = -(I_.Phi_bar.transpose() * aO);
+  Q0.noalias() -= I_.Phi_tilde.transpose() * ref.dw;
+  const double w2 = ref.w.squaredNorm();
+  for (int k = 0; k < 3; ++k)
+    for (int l = 0; l < 3; ++l) {
+      const double D = (k == l ? w2 : 0.0) - ref.w[k] * ref.w[l];
+      if (D != 0.0) Q0 += D * I_.a_kl[3 * k + l];
+    }
+}
+
+FirstOrderFree::Matrices FirstOrderFree::Assemble(const ReferenceMotion& ref) const {
+  const int N = dof();
+  Matrices out;
+  out.M = M_;
+  Mat G(N, N), K(N, N), Kdot(N, N);
+  const Vec zero = Vec::Zero(N);
+  Vec e = Vec::Zero(N), r(N);
+  ReferenceMotion steady = ref;  // the w-dot-free part, to split K
+  steady.dw.setZero();
+  steady.dV.setZero();
+  for (int j = 0; j < N; ++j) {
+    e[j] = 1;
+    Residual(ref, zero, e, zero, r);
+    G.col(j) = r;
+    Residual(steady, e, zero, zero, r);
+    K.col(j) = r;
+    Residual(ref, e, zero, zero, r);
+    Kdot.col(j) = r - K.col(j);
+    e[j] = 0;
+  }
+  out.G = G;
+  // K_S: the symmetric part of the stiffness of the steady rotation; K_NS: the rest (the
+  // w-dot and V-dot terms and the circulatory part of the w_0 terms), Eqs. 51f-g.
+  out.K_S = 0.5 * (K + K.transpose());
+  out.K_NS = 0.5 * (K - K.transpose()) + Kdot;
+  return out;
+}
+
+}  // namespace scole::dynamics
+
+namespace scole::dynamics {
+
+FirstOrderOde::FirstOrderOde(const FirstOrderFree& eq, ReferenceFn reference, bool include_disturbance,
+                             ForceFn forces)
+    : eq_(eq), reference_(std::move(reference)), disturbance_(include_disturbance),
+      forces_(std::move(forces)), Mllt_(eq.M()) {
+  zero_ = Vec::Zero(eq.dof());
+  r_.resize(eq.dof());
+  f_.resize(eq.dof());
+}
+
+bool FirstOrderOde::Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> ydot) {
+  const int N = eq_.dof();
+  ReferenceMotion ref;
+  reference_(t, ref);
+  eq_.Residual(ref, y.head(N), y.tail(N), zero_, r_);
+  f_.setZero();
+  if (disturbance_) eq_.Disturbance(ref, f_.tail(eq_.n()));
+  if (forces_) forces_(t, y, f_);
+  f_ -= r_;
+  ydot.head(N) = y.tail(N);
+  ydot.tail(N) = f_;
+  Mllt_.solveInPlace(ydot.tail(N));
+  return true;
+}
+
+}  // namespace scole::dynamics

@@ -1,0 +1,155 @@
+// First-order perturbation equations (Eqs. 45, 50-51): matrix properties along a maneuver, and
+// agreement with the nonlinear equations as the perturbation shrinks.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "scole/dynamics/first_order.hpp"
+#include "scole/dynamics/nonlinear_free.hpp"
+#include "scole/math/skew.hpp"
+#include "test_models.hpp"
+
+namespace scole::dynamics {
+namespace {
+
+// A rest-to-rest cycloidal rotation by Theta about the fixed body axis e in time T, O held
+// fixed (V_0 = 0): theta = Theta (t/T - sin(2 pi t/T)/(2 pi)).
+struct Cycloid {
+  Vec3 e = Vec3(1, 0.3, -0.2).normalized();
+  double Theta = 1.0, T = 2.0;
+  double theta(double t) const {
+    t = std::min(t, T);
+    return Theta * (t / T - std::sin(2 * std::numbers::pi * t / T) / (2 * std::numbers::pi));
+  }
+  void operator()(double t, ReferenceMotion& r) const {
+    const double a = 2 * std::numbers::pi / T;
+    const double rate = t < T ? Theta / T * (1 - std::cos(a * t)) : 0.0;
+    const double acc = t < T ? Theta / T * a * std::sin(a * t) : 0.0;
+    r.V.setZero();
+    r.dV.setZero();
+    r.w = rate * e;
+    r.dw = acc * e;
+  }
+};
+
+struct Built {
+  model::Spacecraft sc;
+  InertiaIntegrals ii;
+  explicit Built(const model::ModelSpec& m)
+      : sc(model::Spacecraft::Build(m, {false, 0.0})), ii(ComputeInertiaIntegrals(sc)) {}
+};
+
+TEST(FirstOrder, MatrixPropertiesAlongAManeuver) {
+  Built b(testing::FlexibleArms(3));
+  for (Stiffening s : {Stiffening::kConventional, Stiffening::kConsistent}) {
+    FirstOrderFree eq(b.ii, s);
+    ReferenceMotion ref;
+    ref.w = Vec3(0.4, -0.9, 0.3);
+    ref.dw = Vec3(-0.2, 0.5, 0.8);
+    ref.V = Vec3(0.1, 0.2, -0.3);
+    ref.dV = Vec3(0.05, -0.1, 0.02);
+    const auto m = eq.Assemble(ref);
+    const double scale = m.M.norm() + m.K_S.norm();
+    // Round-off of sums of O(scale) entries.
+    EXPECT_LT((m.M - m.M.transpose()).norm(), 1e-13 * scale);
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Mat>(m.M).eigenvalues().minCoeff(), 0.0);
+    EXPECT_LT((m.G + m.G.transpose()).norm(), 1e-12 * scale) << "G must be skew (gyroscopic)";
+    EXPECT_LT((m.K_S - m.K_S.transpose()).norm(), 1e-13 * scale);
+    // Without acceleration (w-dot = V-dot = 0), K_NS is purely circulatory (skew).
+    ReferenceMotion steady = ref;
+    steady.dw.setZero();
+    steady.dV.setZero();
+    const auto ms = eq.Assemble(steady);
+    EXPECT_LT((ms.K_NS + ms.K_NS.transpose()).norm(), 1e-12 * scale);
+    // At rest, G = 0, K_NS = 0 and K_S = diag(0, 0, K_A).
+    const auto m0 = eq.Assemble(ReferenceMotion{});
+    EXPECT_LT(m0.G.norm(), 1e-14 * scale);
+    EXPECT_LT(m0.K_NS.norm(), 1e-14 * scale);
+    Mat K0 = Mat::Zero(eq.dof(), eq.dof());
+    K0.bottomRightCorner(eq.n(), eq.n()) = Mat(b.ii.K_A);
+    EXPECT_LT((m0.K_S - K0).norm(), 1e-13 * scale);
+  }
+}
+
+TEST(FirstOrder, AgreesWithTheNonlinearEquationsToSecondOrder) {
+  // The rigid maneuver is an exact solution of the nonlinear equations when the loads are its
+  // zero-order resultants F_0, M_0 (Eq. 44) plus the generalized forces that cancel its
+  // disturbance on q (the distributed actuation of Eq. 56, Q = -Q_0). Perturbing the start by
+  // eps (an elastic deflection and an attitude error), the deviation from the rigid reference
+  // is eps x_1 + O(eps^2), x_1 the first-order (homogeneous) solution.
+  Built b(testing::FlexibleArms(3));
+  const InertiaIntegrals ii = Project(b.ii, ClampedAppendageModes(b.ii, 8));
+  const Cycloid maneuver;
+  FirstOrderFree eq(ii, Stiffening::kConventional);
+  const int n = ii.n;
+
+  NonlinearFreeOptions opt;
+  opt.loads = [&](double t, const Eigen::Ref<const Vec>&, Loads& L) {
+    ReferenceMotion r;
+    maneuver(t, r);
+    const Vec3 p0 = ii.m * r.V + r.w.cross(ii.S0), h0 = ii.S0.cross(r.V) + ii.I0 * r.w;
+    L.force = ii.m * r.dV - ii.S0.cross(r.dw) + r.w.cross(p0);        // Eq. 44a (no gravity)
+    L.moment = ii.S0.cross(r.dV) + ii.I0 * r.dw + r.w.cross(h0) + r.V.cross(p0);  // Eq. 44b
+    eq.Disturbance(r, L.q);
+    L.q = -L.q;
+  };
+  NonlinearFree nl(ii, opt);
+  // Reference attitude: rotation theta(t) about e from the identity.
+  auto attitude = [&](double t) { return Eigen::Quaterniond(Eigen::AngleAxisd(maneuver.theta(t), maneuver.e)); };
+
+  const Mat X = ClampedAppendageModes(ii, 2);
+  const Vec q_hat = X.col(0) + 0.5 * X.col(1);
+  const Vec3 beta_hat(0.3, -0.2, 0.1);
+  const std::vector<double> times = {0.5, 1.0, 1.5, 2.0, 2.5};
+
+  // First-order solution for unit eps.
+  FirstOrderOde fo(eq, [&](double t, ReferenceMotion& r) { maneuver(t, r); }, false);
+  Vec x0 = Vec::Zero(fo.size());
+  x0.segment<3>(3) = beta_hat;
+  x0.segment(6, n) = q_hat;
+  integrate::CvodeOptions co;
+  co.method = integrate::Method::kAdams;
+  co.rtol = 1e-12;
+  co.atol = 1e-14;
+  std::vector<Vec> x1;
+  integrate::CvodeIntegrator(fo, co).Integrate(0, x0, times, [&](double, const Vec& y) { x1.push_back(y.head(eq.dof())); });
+
+  std::vector<double> errors;
+  for (double eps : {4e-2, 2e-2, 1e-2}) {
+    // beta: C = (1 - [beta x]) C_0, so body->inertial = C_0^T (1 + [beta x]).
+    const Eigen::Quaterniond att0 = attitude(0) * Eigen::Quaterniond(Eigen::AngleAxisd(eps * beta_hat.norm(), beta_hat.normalized()));
+    const Vec y0 = MakeFreeState(nl, Vec3::Zero(), att0, eps * q_hat, Vec3::Zero(), Vec3::Zero(), Vec());
+    double err = 0;
+    int k = 0;
+    integrate::CvodeIntegrator(nl, co).Integrate(0, y0, times, [&](double t, const Vec& y) {
+      // Deviation from the reference in the first-order coordinates: beta and q.
+      const Eigen::Quaterniond Q(y[3], y[4], y[5], y[6]);
+      const Mat3 dR = attitude(t).toRotationMatrix().transpose() * Q.normalized().toRotationMatrix();
+      const Vec3 beta(dR(2, 1) - dR(1, 2), dR(0, 2) - dR(2, 0), dR(1, 0) - dR(0, 1));
+      Vec dev(3 + n);
+      dev.head<3>() = 0.5 * beta;
+      dev.tail(n) = y.segment(nl.q_at(), n);
+      Vec lin(3 + n);
+      lin.head<3>() = x1[k].segment<3>(3);
+      lin.tail(n) = x1[k].tail(n);
+      err = std::max(err, (dev - eps * lin).norm() / (eps * lin.norm()));
+      ++k;
+    });
+    errors.push_back(err);
+    std::printf("eps %.3g: max relative deviation from the first-order solution %.3e\n", eps, err);
+  }
+  // Relative error of the first-order prediction falls linearly with eps: the absolute
+  // error as eps^2. Slope from three halvings, 2 +- 0.15 (the next term is O(eps^3)).
+  for (std::size_t i = 1; i < errors.size(); ++i) {
+    const double slope = 1 + std::log2(errors[i - 1] / errors[i]);
+    EXPECT_NEAR(slope, 2.0, 0.15) << "eps step " << i << " errors " << errors[i - 1] << " " << errors[i];
+  }
+  EXPECT_LT(errors.back(), 0.05);
+}
+
+}  // namespace
+}  // namespace scole::dynamics
