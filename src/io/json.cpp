@@ -148,7 +148,22 @@ void AtomicOutputs::Commit() const {
     }
     moves.emplace_back(tmp, final_path);
   }
-  for (const auto& [tmp, final_path] : moves) fs::rename(tmp, final_path);
+  // Check every target before renaming any, so that a failure leaves nothing new behind.
+  auto cleanup = [&] {
+    for (const auto& m : moves) fs::remove(m.first, ec);
+  };
+  for (const auto& [tmp, final_path] : moves)
+    if (fs::is_directory(final_path, ec)) {
+      cleanup();
+      throw InputError({final_path.string(), 0, 0}, "-o", "the output name is taken by a directory");
+    }
+  for (const auto& [tmp, final_path] : moves) {
+    fs::rename(tmp, final_path, ec);
+    if (ec) {
+      cleanup();
+      throw InputError({final_path.string(), 0, 0}, "-o", "cannot rename the output into place: " + ec.message());
+    }
+  }
 }
 
 }  // namespace scole::io

@@ -27,7 +27,8 @@ fe::BeamSection ReadSection(const YamlReader& r) {
   }
   s.GJ = r["GJ"].Positive();
   s.mass_per_length = r["mass_per_length"].Positive();
-  s.polar_gyration_sq = r.Has("Ixx_per_m") ? r["Ixx_per_m"].Positive(true) : 0.0;
+  // Required and > 0: without it the torsion DOFs carry no mass and M is singular.
+  s.polar_gyration_sq = r["Ixx_per_m"].Positive();
   return s;
 }
 
@@ -109,7 +110,8 @@ void CheckConnected(const model::ModelSpec& m, const YamlReader& members) {
   }
   for (const auto& l : m.lumped_masses)
     if (l.body.empty() && !held.count(find(l.point)))
-      throw InputError(l.where, "lumped_masses", "lumped mass '" + l.name + "' sits on a point no appendage member reaches",
+      throw InputError(l.where, "lumped_masses[" + std::to_string(&l - m.lumped_masses.data()) + "].point",
+                       "lumped mass '" + l.name + "' sits on a point no appendage member reaches",
                        l.point, "a member end point, or give 'body' to put it on the rigid body");
 }
 

@@ -3,11 +3,15 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 namespace scole::io::detail {
 
 YamlReader YamlReader::Load(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError({path, 0, 0}, "", "is a directory, not a file", "", "a YAML file");
   std::ifstream in(path);
   if (!in) throw InputError({path, 0, 0}, "", "cannot open file", "", "an existing, readable YAML file");
   std::stringstream ss;
@@ -48,12 +52,23 @@ std::string Scalar(const YAML::Node& n) {
 
 void YamlReader::ExpectMap() const {
   if (!node_.IsMap()) Fail("expected a map", Scalar(node_), "key: value pairs");
+  // yaml-cpp accepts non-scalar and repeated keys; a strict reader does not.
+  std::vector<std::string> seen;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const YAML::Mark m = it->first.Mark();
+    const SourceLocation at{file_, m.line + 1, m.column + 1};
+    if (!it->first.IsScalar()) throw InputError(at, path_, "a key must be a plain name", Scalar(it->first), "a name");
+    const std::string k = it->first.Scalar();
+    for (const auto& s : seen)
+      if (s == k) throw InputError(at, path_.empty() ? k : path_ + "." + k, "duplicate key", k, "each key once");
+    seen.push_back(k);
+  }
 }
 
 void YamlReader::ExpectMap(std::initializer_list<const char*> allowed) const {
   ExpectMap();
   for (auto it = node_.begin(); it != node_.end(); ++it) {
-    const std::string k = it->first.as<std::string>();
+    const std::string k = it->first.Scalar();
     bool ok = false;
     for (const char* a : allowed) ok = ok || k == a;
     if (!ok) {
@@ -83,7 +98,7 @@ std::vector<std::pair<std::string, YamlReader>> YamlReader::Items() const {
   ExpectMap();
   std::vector<std::pair<std::string, YamlReader>> out;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
-    const std::string k = it->first.as<std::string>();
+    const std::string k = it->first.Scalar();
     out.emplace_back(k, YamlReader(it->second, file_, path_.empty() ? k : path_ + "." + k));
   }
   return out;
@@ -97,6 +112,9 @@ std::string YamlReader::AsString() const {
 double YamlReader::AsDouble() const {
   if (!node_.IsScalar()) Fail("expected a number", Scalar(node_), "a number");
   const std::string s = node_.Scalar();
+  // Plain decimal numbers only: no quotes ("7"), no hexadecimal (0x10), no inf/nan.
+  static const std::regex kNumber(R"([+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?)");
+  if (node_.Tag() == "!" || !std::regex_match(s, kNumber)) Fail("expected a number", s, "a decimal number");
   try {
     std::size_t used = 0;
     const double v = std::stod(s, &used);

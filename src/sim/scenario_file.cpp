@@ -76,12 +76,10 @@ Scenario LoadScenario(const std::string& path) {
 
   const YamlReader env = root["environment"];
   env.ExpectMap({"type", "gravity"});
-  const std::string type = env["type"].AsChoice({"space", "orbit", "laboratory"});
+  const std::string type = env["type"].AsChoice({"space", "laboratory"});
   s.environment.type = type == "space" ? EnvironmentType::kSpace
                        : type == "orbit" ? EnvironmentType::kOrbit
                                          : EnvironmentType::kLaboratory;
-  if (s.environment.type == EnvironmentType::kOrbit)
-    env["type"].Fail("the orbit environment arrives with the equations of motion", type, "space, laboratory");
   s.environment.gravity = 0;
   if (s.environment.type == EnvironmentType::kLaboratory) {
     s.environment.gravity = s.model.units.standard_gravity;
@@ -111,7 +109,15 @@ Scenario LoadScenario(const std::string& path) {
   }
   if (root.Has("reference")) {
     const YamlReader r = root["reference"];
-    s.reference = LoadReference(io::detail::Resolve(path, r.AsString()), s.model, r);
+    const std::string ref_file = io::detail::Resolve(path, r.AsString());
+    try {
+      s.reference = LoadReference(ref_file, s.model, r);
+    } catch (const InputError& e) {
+      if (e.where().line == 0 && e.key().empty())
+        r.Fail(std::string("cannot load the reference values: ") + e.what(), r.AsString(),
+               "a path relative to the scenario file");
+      throw;
+    }
   }
   return s;
 }

@@ -1,0 +1,5 @@
+# expect: key 'environment': missing required key
+# Mistake: no environment.
+model: ../../models/scole.yaml
+modes:
+  count: 10

@@ -1,0 +1,5 @@
+# expect: cannot load the model
+# Mistake: 'model' names a directory, not a file.
+model: ../../models
+environment:
+  type: space

@@ -1,0 +1,21 @@
+# Every broken model in data/models/invalid/ must be named by a scenario in data/configs/invalid/
+# (otherwise nothing tests it).
+# Usage: cmake -DSOURCE_DIR=<project source dir> -P check_models_used.cmake
+cmake_minimum_required(VERSION 3.20)  # new policies: "@WORK@" stays literal (CMP0053)
+file(GLOB models RELATIVE "${SOURCE_DIR}/data/models/invalid" "${SOURCE_DIR}/data/models/invalid/*.yaml")
+file(GLOB configs "${SOURCE_DIR}/data/configs/invalid/*.yaml")
+set(all "")
+foreach(c IN LISTS configs)
+  file(READ "${c}" text)
+  string(APPEND all "${text}\n")
+endforeach()
+set(unused "")
+foreach(m IN LISTS models)
+  string(FIND "${all}" "models/invalid/${m}" at)
+  if(at EQUAL -1)
+    list(APPEND unused "${m}")
+  endif()
+endforeach()
+if(unused)
+  message(FATAL_ERROR "models in data/models/invalid/ named by no scenario in data/configs/invalid/: ${unused}")
+endif()

@@ -1,0 +1,16 @@
+# The minimal model of docs/model-format.md: a rigid hub with one 2-m aluminium tube boom, in SI.
+name: minimal boom
+units: SI
+points:
+  A: [0, 0, -0.5]        # boom root, on the hub
+  T: [0, 0, -2.5]        # boom tip
+sections:
+  tube: {EA: 7.0e7, EI: 1.0e4, GJ: 8.0e3, mass_per_length: 1.0, Ixx_per_m: 1.0e-3}
+bodies:
+  - name: hub
+    mass: 10
+    center_of_mass: [0, 0, 0]
+    inertia: {xx: 1, yy: 1, zz: 1}
+    attached: [A]
+members:
+  - {name: boom, from: A, to: T, section: tube, elements: 4}

@@ -1,0 +1,195 @@
+// io::Json (the summary.json writer) and io::AtomicOutputs (all results files or none).
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "io_test_util.hpp"
+#include "scole/core/error.hpp"
+#include "scole/io/json.hpp"
+
+namespace scole::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(io_Json, ScalarsAndEmptyContainers) {
+  EXPECT_EQ(Json().Dump(), "null\n");
+  EXPECT_EQ(Json(3).Dump(), "3\n");
+  EXPECT_EQ(Json(0.25).Dump(), "0.25\n");
+  EXPECT_EQ(Json(-1.5e-20).Dump(), "-1.5e-20\n");
+  EXPECT_EQ(Json(true).Dump(), "true\n");
+  EXPECT_EQ(Json(false).Dump(), "false\n");
+  EXPECT_EQ(Json("text").Dump(), "\"text\"\n");
+  EXPECT_EQ(Json::Object().Dump(), "{}\n");
+  EXPECT_EQ(Json::Array().Dump(), "[]\n");
+}
+
+TEST(io_Json, NestedObjectsKeepInsertionOrder) {
+  Json j;
+  j["units"] = "SI";
+  j["model"]["name"] = "boom";
+  j["model"]["dof"] = 30;
+  j["a"]["b"]["c"] = 1.5;
+  j["units"] = "ft-slug-s";  // setting a key again replaces it, in place
+  EXPECT_EQ(j.Dump(),
+            "{\n"
+            "  \"units\": \"ft-slug-s\",\n"
+            "  \"model\": {\n"
+            "    \"name\": \"boom\",\n"
+            "    \"dof\": 30\n"
+            "  },\n"
+            "  \"a\": {\n"
+            "    \"b\": {\n"
+            "      \"c\": 1.5\n"
+            "    }\n"
+            "  }\n"
+            "}\n");
+}
+
+TEST(io_Json, Arrays) {
+  Json j;
+  j["v"] = Vec3(1, -2, 0.5);
+  j["list"] = std::vector<double>{1, 2, 3};
+  j["names"] = std::vector<std::string>{"mast", "antenna"};
+  Mat m(2, 2);
+  m << 1, 2, 3, 4;
+  j["m"] = m;
+  Json a = Json::Array();
+  a.Push(1);
+  Json inner;
+  inner["k"] = true;
+  a.Push(inner);
+  j["mixed"] = a;
+  EXPECT_EQ(j.Dump(),
+            "{\n"
+            "  \"v\": [1, -2, 0.5],\n"
+            "  \"list\": [1, 2, 3],\n"
+            "  \"names\": [\"mast\", \"antenna\"],\n"
+            "  \"m\": [\n"
+            "    [1, 2],\n"
+            "    [3, 4]\n"
+            "  ],\n"
+            "  \"mixed\": [\n"
+            "    1,\n"
+            "    {\n"
+            "      \"k\": true\n"
+            "    }\n"
+            "  ]\n"
+            "}\n");
+}
+
+TEST(io_Json, NonFiniteNumbersAreNull) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  Json j;
+  j["nan"] = nan;
+  j["inf"] = inf;
+  j["minus_inf"] = -inf;
+  Vec v(3);
+  v << 1, nan, -inf;
+  j["vec"] = v;
+  const std::string s = j.Dump();
+  EXPECT_EQ(s,
+            "{\n"
+            "  \"nan\": null,\n"
+            "  \"inf\": null,\n"
+            "  \"minus_inf\": null,\n"
+            "  \"vec\": [1, null, null]\n"
+            "}\n");
+}
+
+TEST(io_Json, StringEscaping) {
+  EXPECT_EQ(Json("quote \" backslash \\ slash /").Dump(), "\"quote \\\" backslash \\\\ slash /\"\n");
+  EXPECT_EQ(Json("line\nnext\ttab").Dump(), "\"line\\nnext\\ttab\"\n");
+  EXPECT_EQ(Json(std::string("ctl\x01\x1f\r", 6)).Dump(), "\"ctl\\u0001\\u001f\\u000d\"\n");
+  EXPECT_EQ(Json("caf\xc3\xa9 \xe2\x80\x94").Dump(), "\"caf\xc3\xa9 \xe2\x80\x94\"\n");  // UTF-8 passes through
+  Json j;
+  j["key \"q\"\n"] = 1;  // keys are escaped too
+  EXPECT_EQ(j.Dump(), "{\n  \"key \\\"q\\\"\\n\": 1\n}\n");
+}
+
+TEST(io_Json, NumbersKeepTenSignificantDigits) {
+  EXPECT_EQ(Json(23.88400001).Dump(), "23.88400001\n");
+  EXPECT_EQ(Json(1.0 / 3.0).Dump(), "0.3333333333\n");
+  EXPECT_EQ(Json(1e300).Dump(), "1e+300\n");
+}
+
+std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::set<std::string> Listing(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
+  return names;
+}
+
+class io_AtomicOutputs : public test::ScratchDir {};
+
+TEST_F(io_AtomicOutputs, NothingAppearsBeforeCommit) {
+  const fs::path out = dir_ / "results" / "run1";
+  AtomicOutputs files(out.string());
+  files.Add("summary.json", "{}\n");
+  files.Add("modes.csv", "mode\n1\n");
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(dir_ / "results"));
+  EXPECT_TRUE(Listing(dir_).empty());
+
+  files.Commit();
+  EXPECT_EQ(Listing(out), (std::set<std::string>{"summary.json", "modes.csv"}));  // no temporaries
+  EXPECT_EQ(ReadFile(out / "summary.json"), "{}\n");
+  EXPECT_EQ(ReadFile(out / "modes.csv"), "mode\n1\n");
+}
+
+TEST_F(io_AtomicOutputs, ReplacesOlderFilesWhole) {
+  const fs::path out = dir_ / "out";
+  fs::create_directories(out);
+  std::ofstream(out / "summary.json") << "old and much longer than the new content\n";
+  std::ofstream(out / "keep.txt") << "untouched\n";
+  AtomicOutputs files(out.string());
+  files.Add("summary.json", "new\n");
+  EXPECT_EQ(ReadFile(out / "summary.json"), "old and much longer than the new content\n");
+  files.Commit();
+  EXPECT_EQ(ReadFile(out / "summary.json"), "new\n");
+  EXPECT_EQ(ReadFile(out / "keep.txt"), "untouched\n");
+  EXPECT_EQ(Listing(out), (std::set<std::string>{"summary.json", "keep.txt"}));
+}
+
+TEST_F(io_AtomicOutputs, BinaryContentIsWrittenExactly) {
+  const std::string content("a\r\nb\0c", 6);
+  AtomicOutputs files((dir_ / "o").string());
+  files.Add("data.bin", content);
+  files.Commit();
+  EXPECT_EQ(ReadFile(dir_ / "o" / "data.bin"), content);
+}
+
+TEST_F(io_AtomicOutputs, UnwritableDirectoryIsAnInputErrorAndWritesNothing) {
+  std::ofstream(dir_ / "plain-file") << "x\n";
+  AtomicOutputs files((dir_ / "plain-file" / "out").string());
+  files.Add("summary.json", "{}\n");
+  EXPECT_THROW(files.Commit(), InputError);
+  EXPECT_EQ(Listing(dir_), (std::set<std::string>{"plain-file"}));
+  EXPECT_EQ(ReadFile(dir_ / "plain-file"), "x\n");
+}
+
+// A target name taken by a directory: Commit() must fail as bad input (exit 1) before it
+// renames anything, and leave no temporary file behind.
+TEST_F(io_AtomicOutputs, RenameFailureIsAnInputErrorAndAllOrNothing) {
+  const fs::path out = dir_ / "out";
+  fs::create_directories(out / "modes.csv");  // a directory where a results file should go
+  AtomicOutputs files(out.string());
+  files.Add("summary.json", "{}\n");
+  files.Add("modes.csv", "mode\n");
+  EXPECT_THROW(files.Commit(), InputError);
+  EXPECT_EQ(Listing(out), (std::set<std::string>{"modes.csv"}));  // no summary.json, no temporaries
+}
+
+}  // namespace
+}  // namespace scole::io
