@@ -1,5 +1,6 @@
 #include "scole/dynamics/first_order.hpp"
 
+#include "scole/fe/modal.hpp"
 #include "scole/math/skew.hpp"
 
 namespace scole::dynamics {
@@ -151,6 +152,11 @@ void FirstOrderFree::Disturbance(const ReferenceMotion& ref, Eigen::Ref<Vec> Q0)
     }
 }
 
+void FirstOrderFree::Forcing(const ReferenceMotion& ref, Eigen::Ref<Vec> f) const {
+  f.head<6>().setZero();
+  Disturbance(ref, f.tail(n_));
+}
+
 FirstOrderFree::Matrices FirstOrderFree::Assemble(const ReferenceMotion& ref) const {
   const int N = dof();
   Matrices out;
@@ -183,7 +189,47 @@ FirstOrderFree::Matrices FirstOrderFree::Assemble(const ReferenceMotion& ref) co
 
 namespace scole::dynamics {
 
-FirstOrderOde::FirstOrderOde(const FirstOrderFree& eq, ReferenceFn reference, bool include_disturbance,
+QuasiModal::QuasiModal(const InertiaIntegrals& ii, Stiffening stiffening, int modes) {
+  const FirstOrderFree full(ii, stiffening);
+  const int N = full.dof();
+  nm_ = std::min(modes, N);
+  // Pre-maneuver modes (Eq. 64): K_0 = diag(0, 0, K_A), M of Eq. 51c.
+  std::vector<Triplet> t;
+  for (int k = 0; k < ii.K_A.outerSize(); ++k)
+    for (SpMat::InnerIterator it(ii.K_A, k); it; ++it) t.emplace_back(6 + it.row(), 6 + it.col(), it.value());
+  SpMat K0(N, N);
+  K0.setFromTriplets(t.begin(), t.end());
+  const fe::ModalResult r = fe::LowestModes(K0, SpMat(full.M().sparseView()), nm_, -1e-6);
+  X_ = r.eigenvectors;
+  lambda_ = r.eigenvalues;
+  I_ = Mat::Identity(nm_, nm_);
+  projected_ = Project(ii, X_.bottomRows(ii.n));
+  op_ = std::make_unique<FirstOrderFree>(projected_, stiffening);
+  xp_.resize(6 + nm_);
+  xpd_.resize(6 + nm_);
+  xpdd_.resize(6 + nm_);
+  rp_.resize(6 + nm_);
+}
+
+void QuasiModal::Residual(const ReferenceMotion& ref, const Eigen::Ref<const Vec>& u, const Eigen::Ref<const Vec>& ud,
+                          const Eigen::Ref<const Vec>& udd, Eigen::Ref<Vec> r) const {
+  // x_p = [X_R u, X_beta u, u]; r_u = X_R^T r_R + X_beta^T r_beta + r_eta.
+  xp_.head<6>().noalias() = X_.topRows(6) * u;
+  xp_.tail(nm_) = u;
+  xpd_.head<6>().noalias() = X_.topRows(6) * ud;
+  xpd_.tail(nm_) = ud;
+  xpdd_.head<6>().noalias() = X_.topRows(6) * udd;
+  xpdd_.tail(nm_) = udd;
+  op_->Residual(ref, xp_, xpd_, xpdd_, rp_);
+  r = rp_.tail(nm_);
+  r.noalias() += X_.topRows(6).transpose() * rp_.head<6>();
+}
+
+void QuasiModal::Forcing(const ReferenceMotion& ref, Eigen::Ref<Vec> f) const {
+  op_->Disturbance(ref, f);  // X_q^T Q_0 (the rigid rows of F* are zero)
+}
+
+FirstOrderOde::FirstOrderOde(const LinearizedEquations& eq, ReferenceFn reference, bool include_disturbance,
                              ForceFn forces)
     : eq_(eq), reference_(std::move(reference)), disturbance_(include_disturbance),
       forces_(std::move(forces)), Mllt_(eq.M()) {
@@ -198,7 +244,7 @@ bool FirstOrderOde::Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec
   reference_(t, ref);
   eq_.Residual(ref, y.head(N), y.tail(N), zero_, r_);
   f_.setZero();
-  if (disturbance_) eq_.Disturbance(ref, f_.tail(eq_.n()));
+  if (disturbance_) eq_.Forcing(ref, f_);
   if (forces_) forces_(t, y, f_);
   f_ -= r_;
   ydot.head(N) = y.tail(N);

@@ -68,12 +68,50 @@ ModalResult Dense(const SpMat& K, const SpMat& M, int count, double shift) {
   return r;
 }
 
+
+ModalResult SpectraModes(const SpMat& K, const SpMat& M, int count, double shift);
+
+// Largest disagreement between an eigenvalue and the Rayleigh quotient of its vector, over
+// the pairs with lambda > 1e-6 top (rigid-body pairs are left out: their ratio is noise).
+double ElasticResidual(const SpMat& K, const SpMat& M, const ModalResult& r, double top) {
+  double worst = 0;
+  for (Eigen::Index j = 0; j < r.eigenvectors.cols(); ++j) {
+    if (r.eigenvalues[j] <= 1e-6 * top) continue;
+    const auto x = r.eigenvectors.col(j);
+    const double rq = x.dot(K * x) / x.dot(M * x);  // Rayleigh quotient: second-order accurate
+    worst = std::max(worst, std::abs(r.eigenvalues[j] - rq) / std::abs(rq));
+  }
+  return worst;
+}
+
 }  // namespace
 
 ModalResult LowestModes(const SpMat& K, const SpMat& M, int count, double shift) {
   const int n = static_cast<int>(K.rows());
   count = std::min(count, n);
-  if (n <= 3 * count + 20 || n <= 80) return Dense(K, M, count, shift);
+  // Dense shift-invert up to a few hundred DOFs: robust for any conditioning (the lowest
+  // modes are the largest eigenvalues of L^-1 M L^-T), 30-50 ms at 300 DOFs.
+  if (n <= 3 * count + 20 || n <= 400) return Dense(K, M, count, shift);
+  // With a singular K and a shift very close to zero, K - shift M is nearly singular and the
+  // Lanczos iteration can report success on inaccurate elastic pairs (tests/fe: a free-free
+  // beam at shift -1e-6 lambda_1 is off by up to 0.44 in lambda; the error grows as
+  // eps lambda_max / |shift|). So when the shift is tiny against the lowest elastic eigenvalue
+  // found, solve again at a tenth of it, where the error is ~1e-10.
+  ModalResult r = SpectraModes(K, M, count, shift);
+  const double top = r.eigenvalues.cwiseAbs().maxCoeff();
+  double lowest = top;
+  for (Eigen::Index j = 0; j < r.eigenvalues.size(); ++j)
+    if (r.eigenvalues[j] > 1e-6 * top) lowest = std::min(lowest, r.eigenvalues[j]);
+  if (std::abs(shift) >= 1e-2 * lowest) return r;
+  // Keep whichever solution has the smaller residual on its elastic pairs (for extremely
+  // stiff models the first may be the better one).
+  ModalResult r2 = SpectraModes(K, M, count, std::min(shift, -0.1 * lowest));
+  return ElasticResidual(K, M, r2, top) < ElasticResidual(K, M, r, top) ? r2 : r;
+}
+
+namespace {
+ModalResult SpectraModes(const SpMat& K, const SpMat& M, int count, double shift) {
+  const int n = static_cast<int>(K.rows());
 
   using Op = Spectra::SymShiftInvert<double, Eigen::Sparse, Eigen::Sparse>;
   using BOp = Spectra::SparseSymMatProd<double>;
@@ -95,6 +133,7 @@ ModalResult LowestModes(const SpMat& K, const SpMat& M, int count, double shift)
   SortAscending(r);
   return r;
 }
+}  // namespace
 
 Vec FrequenciesHz(const Vec& ev) {
   Vec f(ev.size());

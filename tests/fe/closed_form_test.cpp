@@ -399,9 +399,9 @@ TEST(fe_Reduction, RigidLinkPendulumIsExact) {
   ExpectRel(w[1], std::sqrt(g / L), tol, "rigid-link pendulum axis 2");
 }
 
-// Dense (n <= 80) and Spectra shift-invert Lanczos (n > 80) paths of LowestModes against
-// Eigen::GeneralizedSelfAdjointEigenSolver on the same matrices: a 40-element cantilever (240
-// DOFs) and free-free beam (246 DOFs, six rigid modes).
+// The Spectra shift-invert Lanczos path of LowestModes (n > 400) against
+// Eigen::GeneralizedSelfAdjointEigenSolver on the same matrices: an 80-element cantilever (480
+// DOFs) and free-free beam (486 DOFs, six rigid modes).
 //  * The dense solver's eigenvalues carry absolute round-off ~eps lambda_max; lambda_max /
 //    lambda_1 ~ 1.5e9 at this mesh, so they are only good to ~1e-8 .. 3e-7 relative on the
 //    lowest modes (measured 4e-9): we check them against that a-priori bound,
@@ -475,9 +475,9 @@ double SpectraElasticError(const SpectraCase& c, bool full_checks) {
 }
 
 TEST(fe_Modal, SpectraPathMatchesDenseSolver) {
-  SpectraElasticError({"cantilever", true, Vec3(1, 0, 0), Vec3(0, 1, 0), 40, 8, 0.0}, true);
-  SpectraElasticError({"free-free", false, Vec3(1, 0, 0), Vec3(0, 1, 0), 40, 12, -0.1}, true);
-  SpectraElasticError({"free-free oblique", false, Vec3(1, 2, 2), Vec3(0.2, 0, 1), 40, 12, -0.1},
+  SpectraElasticError({"cantilever", true, Vec3(1, 0, 0), Vec3(0, 1, 0), 80, 8, 0.0}, true);
+  SpectraElasticError({"free-free", false, Vec3(1, 0, 0), Vec3(0, 1, 0), 80, 12, -0.1}, true);
+  SpectraElasticError({"free-free oblique", false, Vec3(1, 2, 2), Vec3(0.2, 0, 1), 80, 12, -0.1},
                       true);
 }
 
@@ -490,10 +490,12 @@ TEST(fe_Modal, SpectraPathMatchesDenseSolver) {
 // Likely mechanism: Spectra's Lanczos reorthogonalisation removes that rigid component from
 // the residual without recording it in the tridiagonal matrix, so the Ritz values and the
 // residual estimate used for the convergence test no longer describe the operator.
-TEST(fe_Modal, DISABLED_SpectraFreeFreeWithTinyShift) {
+// LowestModes now re-solves at -0.1 lambda_1 when the shift is below 1e-2 lambda_1 and keeps
+// the pair set whose eigenvalues agree best with their Rayleigh quotients; this test holds it.
+TEST(fe_Modal, SpectraFreeFreeWithTinyShift) {
   const SpectraCase cases[] = {
-      {"free-free", false, Vec3(1, 0, 0), Vec3(0, 1, 0), 40, 12, -1e-6},
-      {"free-free oblique", false, Vec3(1, 2, 2), Vec3(0.2, 0, 1), 20, 10, -1e-6},
+      {"free-free", false, Vec3(1, 0, 0), Vec3(0, 1, 0), 80, 12, -1e-6},
+      {"free-free oblique", false, Vec3(1, 2, 2), Vec3(0.2, 0, 1), 80, 10, -1e-6},
   };
   for (const SpectraCase& c : cases) {
     const double err = SpectraElasticError(c, false);
