@@ -121,7 +121,7 @@ TEST_P(fe_BeamModes, CantileverFrequenciesInBothPlanes) {
 // The shift is -0.1 lambda_1 (the rigid modes, at 1/(lambda - shift) = 10/lambda_1 in the
 // shift-inverted spectrum, still come first), not -1e-6 lambda_1: with n > 80 LowestModes uses
 // Spectra, which silently returns wrong elastic eigenvalues when |shift| is small against
-// eps lambda_max (see the DISABLED_ test fe_Modal.SpectraFreeFreeWithTinyShift below).
+// eps lambda_max (see fe_Modal.SpectraFreeFreeWithTinyShift below).
 TEST_P(fe_BeamModes, FreeFreeRigidModesThenElastic) {
   const Orientation& o = GetParam();
   const int ne = 20;
@@ -411,7 +411,7 @@ TEST(fe_Reduction, RigidLinkPendulumIsExact) {
 //  * Rigid eigenvalues must be ~0 (1e3 eps lambda_max, as in test 2).
 //  * Eigenvectors mass-normalised (X^T M X = I, to 1e-10) and K X = M X Lambda (residual 1e-10
 //    of |K| |X|: Lanczos converged to 1e-12 relative in the shift-inverted spectrum).
-// The free-free shift is -0.1 lambda_1 (see the DISABLED_ test below for why not smaller: at
+// The free-free shift is -0.1 lambda_1 (see fe_Modal.SpectraFreeFreeWithTinyShift for why not smaller: at
 // -1e-2 lambda_1 the oblique case is already off by 1e-9 .. 3e-9).
 
 /// x^T K x / x^T M x in long double.

@@ -11,6 +11,7 @@
 #include <Eigen/Cholesky>
 #include <array>
 #include <functional>
+#include <memory>
 
 #include "scole/dynamics/inertia_integrals.hpp"
 #include "scole/integrate/cvode_integrator.hpp"
@@ -24,23 +25,37 @@ struct ReferenceMotion {
   Vec3 w = Vec3::Zero(), dw = Vec3::Zero();
 };
 
+/// A linear second-order system about a reference motion, Eq. 50 or its quasi-modal form
+/// Eq. 67: r = M x'' + G x' + K x, and the maneuver's forcing F*.
+class LinearizedEquations {
+ public:
+  virtual ~LinearizedEquations() = default;
+  virtual int dof() const = 0;
+  virtual const Mat& M() const = 0;
+  virtual void Residual(const ReferenceMotion& ref, const Eigen::Ref<const Vec>& x, const Eigen::Ref<const Vec>& xd,
+                        const Eigen::Ref<const Vec>& xdd, Eigen::Ref<Vec> r) const = 0;
+  /// F* of the maneuver alone (no control): [0 | 0 | Q_0] (Eq. 51b), or X^T of it.
+  virtual void Forcing(const ReferenceMotion& ref, Eigen::Ref<Vec> f) const = 0;
+};
+
 enum class Stiffening {
   kConventional,  ///< no preload from the maneuver's inertial loads
   kConsistent,    ///< K_G of the member forces the inertial loads produce (quadratic in w)
 };
 
-class FirstOrderFree {
+class FirstOrderFree : public LinearizedEquations {
  public:
   FirstOrderFree(const InertiaIntegrals& ii, Stiffening stiffening);
 
-  int dof() const { return 6 + n_; }
+  int dof() const override { return 6 + n_; }
   int n() const { return n_; }
   /// The constant mass matrix (Eq. 51c).
-  const Mat& M() const { return M_; }
+  const Mat& M() const override { return M_; }
 
   /// r = M x'' + G x' + K x for the reference at this instant (the left side of Eq. 50).
   void Residual(const ReferenceMotion& ref, const Eigen::Ref<const Vec>& x, const Eigen::Ref<const Vec>& xd,
-                const Eigen::Ref<const Vec>& xdd, Eigen::Ref<Vec> r) const;
+                const Eigen::Ref<const Vec>& xdd, Eigen::Ref<Vec> r) const override;
+  void Forcing(const ReferenceMotion& ref, Eigen::Ref<Vec> f) const override;
   /// The maneuver's disturbance on the elastic coordinates (Q_0 of Eq. 46c): inertial loads of
   /// the frame's acceleration (translational, tangential, centrifugal), size n.
   void Disturbance(const ReferenceMotion& ref, Eigen::Ref<Vec> Q0) const;
@@ -77,6 +92,33 @@ std::array<double, 12> StiffeningCoefficients(const ReferenceMotion& ref);
 
 namespace scole::dynamics {
 
+/// The quasi-modal form (Eqs. 62-69): x = X u on the n lowest pre-maneuver modes of
+/// K_0 x = lambda M x (Eq. 64, K_0 = diag(0, 0, K_A), six rigid-body modes included),
+/// u'' + G_bar u' + (Lambda + K_bar) u = f, X^T M X = 1. Evaluated through the same operator as
+/// the full order on Galerkin-projected inertia integrals, so its cost grows with n, not N.
+class QuasiModal : public LinearizedEquations {
+ public:
+  QuasiModal(const InertiaIntegrals& ii, Stiffening stiffening, int modes);
+  int dof() const override { return nm_; }
+  const Mat& M() const override { return I_; }
+  void Residual(const ReferenceMotion& ref, const Eigen::Ref<const Vec>& u, const Eigen::Ref<const Vec>& ud,
+                const Eigen::Ref<const Vec>& udd, Eigen::Ref<Vec> r) const override;
+  void Forcing(const ReferenceMotion& ref, Eigen::Ref<Vec> f) const override;
+  /// The modes (N x n, columns [R_1 | beta | q]) and their eigenvalues Lambda.
+  const Mat& X() const { return X_; }
+  const Vec& Lambda() const { return lambda_; }
+  /// x = X u in the full coordinates.
+  Vec Expand(const Eigen::Ref<const Vec>& u) const { return X_ * u; }
+
+ private:
+  int nm_;
+  Mat X_, I_;
+  Vec lambda_;
+  InertiaIntegrals projected_;
+  std::unique_ptr<FirstOrderFree> op_;  // on (R_1, beta, eta = u)
+  mutable Vec xp_, xpd_, xpdd_, rp_;
+};
+
 /// Eq. 50 as a first-order ODE for CVODE: y = [x | x'], x'' = M^{-1} (F* - G x' - K x).
 /// The reference motion and the forcing come from callbacks (allocation-free, called inside
 /// the right-hand side). F* defaults to [0 | 0 | Q_0] (the maneuver's disturbance).
@@ -86,13 +128,13 @@ class FirstOrderOde : public integrate::OdeSystem {
   /// Adds the applied perturbation forces [F_1 | M_1 | Q_1] at time t to `f` (size dof).
   using ForceFn = std::function<void(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> f)>;
 
-  FirstOrderOde(const FirstOrderFree& eq, ReferenceFn reference, bool include_disturbance,
+  FirstOrderOde(const LinearizedEquations& eq, ReferenceFn reference, bool include_disturbance,
                 ForceFn forces = {});
   int size() const override { return 2 * eq_.dof(); }
   bool Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> ydot) override;
 
  private:
-  const FirstOrderFree& eq_;
+  const LinearizedEquations& eq_;
   ReferenceFn reference_;
   bool disturbance_;
   ForceFn forces_;
