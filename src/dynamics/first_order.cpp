@@ -229,6 +229,25 @@ void QuasiModal::Forcing(const ReferenceMotion& ref, Eigen::Ref<Vec> f) const {
   op_->Disturbance(ref, f);  // X_q^T Q_0 (the rigid rows of F* are zero)
 }
 
+PrescribedBase::PrescribedBase(const FirstOrderFree& full) : full_(full) {
+  MA_ = full.M().bottomRightCorner(full.n(), full.n());
+  x_ = Vec::Zero(full.dof());
+  xd_ = Vec::Zero(full.dof());
+  xdd_ = Vec::Zero(full.dof());
+  r_.resize(full.dof());
+}
+
+void PrescribedBase::Residual(const ReferenceMotion& ref, const Eigen::Ref<const Vec>& q,
+                              const Eigen::Ref<const Vec>& qd, const Eigen::Ref<const Vec>& qdd,
+                              Eigen::Ref<Vec> r) const {
+  const int n = full_.n();
+  x_.tail(n) = q;
+  xd_.tail(n) = qd;
+  xdd_.tail(n) = qdd;
+  full_.Residual(ref, x_, xd_, xdd_, r_);
+  r = r_.tail(n);
+}
+
 FirstOrderOde::FirstOrderOde(const LinearizedEquations& eq, ReferenceFn reference, bool include_disturbance,
                              ForceFn forces)
     : eq_(eq), reference_(std::move(reference)), disturbance_(include_disturbance),

@@ -86,7 +86,33 @@ double ElasticResidual(const SpMat& K, const SpMat& M, const ModalResult& r, dou
 
 }  // namespace
 
+namespace {
+ModalResult LowestModesRaw(const SpMat& K, const SpMat& M, int count, double shift);
+
+// Rayleigh-Ritz on the computed subspace: M-orthonormalise the vectors (X^T M X = L L^T,
+// X <- X L^-T), then diagonalise X^T K X. Restores X^T M X = 1 and K-orthogonality to
+// round-off where a near-singular shift left the vectors slightly off (rigid-body modes).
+void RayleighRitz(const SpMat& K, const SpMat& M, ModalResult& r) {
+  const Mat& X = r.eigenvectors;
+  const Mat Mr = X.transpose() * (M * X);
+  const Eigen::LLT<Mat> llt(0.5 * (Mr + Mr.transpose()));
+  if (llt.info() != Eigen::Success) return;
+  const Mat Xo = llt.matrixU().solve(X.transpose()).transpose();  // X L^-T
+  const Mat Kr = Xo.transpose() * (K * Xo);
+  Eigen::SelfAdjointEigenSolver<Mat> es(0.5 * (Kr + Kr.transpose()));
+  r.eigenvalues = es.eigenvalues();
+  r.eigenvectors = Xo * es.eigenvectors();
+}
+}  // namespace
+
 ModalResult LowestModes(const SpMat& K, const SpMat& M, int count, double shift) {
+  ModalResult r = LowestModesRaw(K, M, count, shift);
+  RayleighRitz(K, M, r);
+  return r;
+}
+
+namespace {
+ModalResult LowestModesRaw(const SpMat& K, const SpMat& M, int count, double shift) {
   const int n = static_cast<int>(K.rows());
   count = std::min(count, n);
   // Dense shift-invert up to a few hundred DOFs: robust for any conditioning (the lowest
@@ -108,6 +134,7 @@ ModalResult LowestModes(const SpMat& K, const SpMat& M, int count, double shift)
   ModalResult r2 = SpectraModes(K, M, count, std::min(shift, -0.1 * lowest));
   return ElasticResidual(K, M, r2, top) < ElasticResidual(K, M, r, top) ? r2 : r;
 }
+}  // namespace
 
 namespace {
 ModalResult SpectraModes(const SpMat& K, const SpMat& M, int count, double shift) {

@@ -21,6 +21,7 @@ void CvodeOptions::Validate() const {
   if (!(atol > 0)) bad("atol", atol, "atol > 0");
   if (max_steps < 1) bad("max_steps", static_cast<double>(max_steps), "an integer >= 1");
   if (max_step < 0) bad("max_step", max_step, "0 (no limit) or a positive time");
+  if (max_order < 0 || max_order > 12) bad("max_order", max_order, "0 (default) to 5 (BDF) or 12 (Adams)");
 }
 
 struct CvodeIntegrator::Impl {
@@ -60,6 +61,9 @@ struct CvodeIntegrator::Impl {
     Check(CVodeSStolerances(mem, o.rtol, o.atol), "CVodeSStolerances");
     Check(CVodeSetMaxNumSteps(mem, o.max_steps), "CVodeSetMaxNumSteps");
     if (o.max_step > 0) Check(CVodeSetMaxStep(mem, o.max_step), "CVodeSetMaxStep");
+    if (o.max_order > 0) Check(CVodeSetMaxOrd(mem, o.max_order), "CVodeSetMaxOrd");
+    if (o.method == Method::kBdf && o.stability_limit_detection)
+      Check(CVodeSetStabLimDet(mem, SUNTRUE), "CVodeSetStabLimDet");
     if (o.method == Method::kBdf) {
       A = SUNDenseMatrix(n, n, ctx);
       LS = SUNLinSol_Dense(y, A, ctx);

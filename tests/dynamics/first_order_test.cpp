@@ -153,3 +153,109 @@ TEST(FirstOrder, AgreesWithTheNonlinearEquationsToSecondOrder) {
 
 }  // namespace
 }  // namespace scole::dynamics
+
+namespace scole::dynamics {
+namespace {
+
+// Smooth spin-up about z0 to Omega in T_r, then constant: w = Omega (t/T_r - sin(2 pi t/T_r)/(2 pi)).
+struct SpinUp {
+  double Omega, Tr;
+  void operator()(double t, ReferenceMotion& r) const {
+    const double a = 2 * std::numbers::pi / Tr;
+    r.V.setZero();
+    r.dV.setZero();
+    if (t < Tr) {
+      r.w = Vec3(0, 0, Omega * (t / Tr - std::sin(a * t) / (2 * std::numbers::pi)));
+      r.dw = Vec3(0, 0, Omega / Tr * (1 - std::cos(a * t)));
+    } else {
+      r.w = Vec3(0, 0, Omega);
+      r.dw.setZero();
+    }
+  }
+};
+
+// Largest in-plane (y) tip deflection over [t0, t1] for the prescribed spin-up.
+std::pair<double, double> TipDeflection(Stiffening s, double Omega, double Tr, double t_end) {
+  const model::Spacecraft sc = model::Spacecraft::Build(testing::HubCantilever(), {false, 0.0});
+  const InertiaIntegrals ii = ComputeInertiaIntegrals(sc);
+  FirstOrderFree full(ii, s);
+  PrescribedBase eq(full);
+  const SpinUp spin{Omega, Tr};
+  FirstOrderOde ode(eq, [&](double t, ReferenceMotion& r) { spin(t, r); }, true);
+  integrate::CvodeOptions co;
+  co.rtol = 1e-8;
+  co.atol = 1e-10;
+  co.max_order = 2;  // undamped stiff axial modes: BDF2 (see CvodeOptions::max_order)
+  const int tip_y = ii.n - 6 + 1;  // the tip node's y translation (last free node)
+  double during = 0, after = 0;
+  std::vector<double> times;
+  for (int i = 1; i <= 2000; ++i) times.push_back(t_end * i / 2000);
+  const auto r = integrate::CvodeIntegrator(ode, co).Integrate(0, Vec::Zero(ode.size()), times, [&](double t, const Vec& y) {
+    const double d = std::abs(y[tip_y]);
+    if (t <= 0.5 * (Tr + t_end)) during = std::max(during, d);
+    else after = std::max(after, d);
+  });
+  EXPECT_TRUE(r.ok) << r.flag;
+  return {during, after};
+}
+
+TEST(FirstOrder, SpinUpPastTheFirstFrequencyNeedsConsistentStiffening) {
+  // Cantilever L = 2, EI = 50, m = 1: first bending frequency w1 = 1.875^2 sqrt(EI/(m L^4))
+  // = 6.21 rad/s. Spun up in 8 s to 1.5 w1. In-plane, the centrifugal softening -w^2 M
+  // (L_bar, Eq. 9d) beats the elastic stiffness once w > w1: without the preload of the
+  // centrifugal tension (conventional) the deflection grows without bound; with it
+  // (consistent) the in-plane frequency squared is w1^2 + 0.19 w^2 > 0 and stays bounded.
+  const double w1 = 1.875104 * 1.875104 * std::sqrt(50.0 / 16.0);
+  const double Omega = 1.5 * w1, Tr = 8.0, t_end = 12.0;
+  const auto cons = TipDeflection(Stiffening::kConsistent, Omega, Tr, t_end);
+  const auto conv = TipDeflection(Stiffening::kConventional, Omega, Tr, t_end);
+  std::printf("tip deflection max [first half | second half]: consistent %.3e | %.3e, conventional %.3e | %.3e\n",
+              cons.first, cons.second, conv.first, conv.second);
+  // Consistent: bounded, and no growth between the two halves (factor 2 for the transient).
+  EXPECT_LT(cons.second, 2 * cons.first + 1e-12);
+  EXPECT_LT(cons.second, 0.01);  // 0.5 % of the length
+  // Conventional: growth rate sqrt(Omega^2 - w1^2) = 6.9 1/s once past w1: orders of magnitude.
+  EXPECT_GT(conv.second, 1e3 * conv.first);
+}
+
+TEST(QuasiModal, ConvergesToTheFullOrderAsModesAreAdded) {
+  // The cycloidal 1-rad maneuver (the disturbance excites the arms); full-order Eq. 50 against
+  // the quasi-modal Eq. 67 with n = 6 rigid + k flexible pre-maneuver modes.
+  const model::Spacecraft sc = model::Spacecraft::Build(testing::FlexibleArms(3), {false, 0.0});
+  const InertiaIntegrals ii = ComputeInertiaIntegrals(sc);
+  const Cycloid maneuver;
+  integrate::CvodeOptions co;
+  co.rtol = 1e-10;
+  co.atol = 1e-13;
+  const std::vector<double> times = {0.5, 1.0, 1.5, 2.0, 2.5, 3.0};
+  FirstOrderFree full(ii, Stiffening::kConventional);
+  FirstOrderOde fode(full, [&](double t, ReferenceMotion& r) { maneuver(t, r); }, true);
+  std::vector<Vec> xf;
+  integrate::CvodeIntegrator(fode, co).Integrate(0, Vec::Zero(fode.size()), times,
+                                                 [&](double, const Vec& y) { xf.push_back(y.head(full.dof())); });
+  double prev = 1e300;
+  std::printf("quasi-modal n   max |x - x_full| / max |x_full|\n");
+  for (int k : {2, 4, 8, 16, 32}) {
+    QuasiModal qm(ii, Stiffening::kConventional, 6 + k);
+    // Pre-maneuver modes are mass-normalised: X^T M X = 1 (Eq. 65a).
+    EXPECT_LT((qm.X().transpose() * full.M() * qm.X() - Mat::Identity(qm.dof(), qm.dof())).norm(), 1e-10);
+    FirstOrderOde qode(qm, [&](double t, ReferenceMotion& r) { maneuver(t, r); }, true);
+    double err = 0, scale = 0;
+    int i = 0;
+    integrate::CvodeIntegrator(qode, co).Integrate(0, Vec::Zero(qode.size()), times, [&](double, const Vec& y) {
+      const Vec x = qm.Expand(y.head(qm.dof()));
+      err = std::max(err, (x - xf[i]).cwiseAbs().maxCoeff());
+      scale = std::max(scale, xf[i].cwiseAbs().maxCoeff());
+      ++i;
+    });
+    std::printf("  %2d            %.3e\n", 6 + k, err / scale);
+    EXPECT_LT(err / scale, prev);  // each doubling of the basis reduces the error
+    prev = err / scale;
+  }
+  // With 38 of the 60 modes the truncation error is that of the dropped stiff modes' static
+  // response: below 1e-3 of the motion.
+  EXPECT_LT(prev, 1e-3);
+}
+
+}  // namespace
+}  // namespace scole::dynamics

@@ -51,3 +51,32 @@ inline model::ModelSpec FlexibleArms(int elements = 4) {
 }
 
 }  // namespace scole::testing
+
+namespace scole::testing {
+
+/// A uniform cantilever of length L along x0 from the hub centre O (rotation about z0 is
+/// in-plane bending), `elements` Hermite elements.
+inline model::ModelSpec HubCantilever(int elements = 8, double L = 2.0) {
+  model::ModelSpec m = RigidBody(Vec3(100.0, 100.0, 100.0), 100.0);
+  m.name = "hub";
+  m.points = {{"root", Vec3(0, 0, 0)}, {"tip", Vec3(L, 0, 0)}};
+  fe::BeamSection s;
+  s.EA = 1e6;
+  s.EI_y = s.EI_z = 50.0;
+  s.GJ = 40.0;
+  s.mass_per_length = 1.0;
+  s.polar_gyration_sq = 1e-4;
+  m.sections.push_back({"beam", s});
+  model::MemberSpec mm;
+  mm.name = mm.group = "beam";
+  mm.from = "root";
+  mm.to = "tip";
+  mm.section = "beam";
+  mm.elements = elements;
+  mm.reference = Vec3(0, 1, 0);
+  m.members.push_back(mm);
+  m.bodies[0].attached = {"root"};
+  return m;
+}
+
+}  // namespace scole::testing

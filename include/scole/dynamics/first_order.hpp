@@ -119,6 +119,23 @@ class QuasiModal : public LinearizedEquations {
   mutable Vec xp_, xpd_, xpdd_, rp_;
 };
 
+/// The elastic equations alone under a prescribed base motion (the rigid rows of Eq. 50
+/// dropped, R_1 = beta = 0): M_A q'' + G_qq q' + K_qq q = Q_0. For spin-up studies.
+class PrescribedBase : public LinearizedEquations {
+ public:
+  explicit PrescribedBase(const FirstOrderFree& full);
+  int dof() const override { return full_.n(); }
+  const Mat& M() const override { return MA_; }
+  void Residual(const ReferenceMotion& ref, const Eigen::Ref<const Vec>& q, const Eigen::Ref<const Vec>& qd,
+                const Eigen::Ref<const Vec>& qdd, Eigen::Ref<Vec> r) const override;
+  void Forcing(const ReferenceMotion& ref, Eigen::Ref<Vec> f) const override { full_.Disturbance(ref, f); }
+
+ private:
+  const FirstOrderFree& full_;
+  Mat MA_;
+  mutable Vec x_, xd_, xdd_, r_;
+};
+
 /// Eq. 50 as a first-order ODE for CVODE: y = [x | x'], x'' = M^{-1} (F* - G x' - K x).
 /// The reference motion and the forcing come from callbacks (allocation-free, called inside
 /// the right-hand side). F* defaults to [0 | 0 | Q_0] (the maneuver's disturbance).

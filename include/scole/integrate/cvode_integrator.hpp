@@ -29,6 +29,13 @@ struct CvodeOptions {
   double atol = 1e-10;
   long max_steps = 1000000;      ///< per output interval
   double max_step = 0;           ///< 0: no limit [s]
+  /// Order limit (0: CVODE's default, 5 for BDF, 12 for Adams). Undamped stiff structural
+  /// modes put eigenvalues on the imaginary axis, where BDF of order > 2 is not stable; when
+  /// they are excited and the tolerance is moderate, order 2 is far faster (a spun-up
+  /// cantilever at rtol 1e-8: 300 000 steps at order 5, 7 500 at order 2); at tight
+  /// tolerances on smooth motion the default is (a tumble at rtol 1e-11: 25 times faster).
+  int max_order = 0;
+  bool stability_limit_detection = false;  ///< BDF: CVodeSetStabLimDet
   /// Throws InputError naming the bad option.
   void Validate() const;
 };
