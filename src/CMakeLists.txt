@@ -27,6 +27,7 @@ scole_module(model SOURCES model/spacecraft.cpp model/statics.cpp model/modes.cp
              DEPS scole::fe)
 scole_module(dynamics SOURCES dynamics/inertia_integrals.cpp dynamics/nonlinear_free.cpp dynamics/first_order.cpp
              DEPS scole::model scole::integrate)
+scole_module(maneuver SOURCES maneuver/profile.cpp DEPS scole::core)
 scole_module(io SOURCES io/yaml_reader.cpp io/model_file.cpp io/json.cpp
              DEPS scole::model PRIVATE_DEPS yaml-cpp::yaml-cpp)
 scole_module(sim SOURCES sim/scenario_file.cpp sim/modal_job.cpp
@@ -34,4 +35,4 @@ scole_module(sim SOURCES sim/scenario_file.cpp sim/modal_job.cpp
 
 add_library(scole_scole INTERFACE)
 add_library(scole::scole ALIAS scole_scole)
-target_link_libraries(scole_scole INTERFACE scole::sim scole::dynamics scole::integrate)
+target_link_libraries(scole_scole INTERFACE scole::sim scole::dynamics scole::integrate scole::maneuver)

@@ -13,3 +13,4 @@ add_subdirectory(model)  # SCOLE against the paper, statics, linearisation
 add_subdirectory(io)     # strict YAML, results files
 add_subdirectory(cli)    # the scole-sim program: smoke tests and failure paths
 add_subdirectory(dynamics)  # equations of motion, integrals, CVODE
+add_subdirectory(maneuver)  # maneuver planning

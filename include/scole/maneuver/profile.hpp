@@ -1,0 +1,54 @@
+#pragma once
+/// @file profile.hpp
+/// Single-axis rotation histories theta(t) for the zero-order maneuver (Sec. VI, VIII):
+/// the minimum-time bang-bang with a first-order actuator (Ref. 28 of the paper) and a smooth
+/// cycloidal rest-to-rest profile for comparison.
+#include <memory>
+#include <vector>
+
+namespace scole::maneuver {
+
+/// theta, theta', theta'' and the applied moment at time t [rad, rad/s, rad/s^2, moment].
+struct AxisState {
+  double angle = 0, rate = 0, accel = 0, moment = 0;
+};
+
+class RotationProfile {
+ public:
+  virtual ~RotationProfile() = default;
+  virtual AxisState At(double t) const = 0;
+  virtual double final_time() const = 0;
+  virtual std::vector<double> switch_times() const { return {}; }
+};
+
+/// Rest-to-rest minimum-time rotation by `angle` about one axis of inertia `inertia`, moment
+/// limited to `max_moment`, through the actuator dM/dt = lambda (M_cmd - M) (Sec. VIII:
+/// lambda = 10 1/s). Commands +M, -M, +M with switches t1, t2; the command ends at t_f, where
+/// the moment crosses zero; t1, t2, t_f are solved (Newton on the closed-form phase
+/// solutions) so that theta(t_f) = angle, theta'(t_f) = 0 and M(t_f) = 0: at rest, exactly.
+/// With lambda = inf (0 given) the ideal bang-bang t1 = t_f/2.
+class BangBang : public RotationProfile {
+ public:
+  BangBang(double inertia, double angle, double max_moment, double lambda);
+  AxisState At(double t) const override;
+  double final_time() const override { return tf_; }
+  std::vector<double> switch_times() const override { return {t1_, t2_}; }
+
+ private:
+  AxisState Propagate(double t, double t1, double t2, double tf) const;
+  double I_, angle_, Mmax_, lambda_, sign_;
+  double t1_ = 0, t2_ = 0, tf_ = 0;
+};
+
+/// theta = angle (t/T - sin(2 pi t/T)/(2 pi)): rate and acceleration zero at both ends.
+class Cycloid : public RotationProfile {
+ public:
+  Cycloid(double inertia, double angle, double duration) : I_(inertia), angle_(angle), T_(duration) {}
+  AxisState At(double t) const override;
+  double final_time() const override { return T_; }
+
+ private:
+  double I_, angle_, T_;
+};
+
+}  // namespace scole::maneuver

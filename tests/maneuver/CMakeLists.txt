@@ -1,0 +1,1 @@
+scole_test(maneuver_profile_test profile_test.cpp)

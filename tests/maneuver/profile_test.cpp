@@ -1,0 +1,92 @@
+// The maneuver planner against the reconstruction in ../shared/spec/scole-geometry.md and
+// against direct integration of the rigid equation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "scole/maneuver/profile.hpp"
+
+namespace scole::maneuver {
+namespace {
+
+constexpr double kIxx = 65.9409;  // I_B xx of the paper, slug ft^2
+
+TEST(BangBang, Scole180DegreeRollTimes) {
+  const BangBang p(kIxx, std::numbers::pi, 60.0, 10.0);
+  const auto sw = p.switch_times();
+  // The reconstruction: switches 1.859 s and 3.788 s, end 3.857 s (3 decimals printed).
+  EXPECT_NEAR(sw[0], 1.859, 5e-4);
+  EXPECT_NEAR(sw[1], 3.788, 5e-4);
+  EXPECT_NEAR(p.final_time(), 3.857, 5e-3);  // the band
+  // The moment needs ln 2 / lambda to come from -M to 0 (to round-off of the Newton solve).
+  EXPECT_NEAR(p.final_time() - sw[1], std::log(2.0) / 10.0, 1e-9);
+  // Peak rate 1.629 rad/s: 27 % of the first flexible frequency (0.9563 Hz, Table 4).
+  double peak = 0;
+  for (int i = 0; i <= 4000; ++i) peak = std::max(peak, p.At(p.final_time() * i / 4000).rate);
+  EXPECT_NEAR(peak, 1.629, 1e-3);
+  EXPECT_NEAR(peak / (2 * std::numbers::pi * 0.9563), 0.27, 0.005);
+}
+
+TEST(BangBang, Scole30DegreeRoll) {
+  const BangBang p(kIxx, 30 * std::numbers::pi / 180, 20.0, 10.0);
+  EXPECT_NEAR(p.switch_times()[0], 1.316, 5e-4);
+  EXPECT_NEAR(p.switch_times()[1], 2.701, 5e-4);
+  EXPECT_NEAR(p.final_time(), 2.770, 5e-4);
+}
+
+TEST(BangBang, EndsAtRestAtTheTargetWhenIntegrated) {
+  // Integrate I theta'' = M, M' = lambda (M_cmd - M) with RK4 phase by phase (each phase
+  // 20 000 steps, so no step straddles a switch; error ~h^4 ~ 1e-17), using only the switch
+  // times: the end state is the target at rest.
+  const double angle = std::numbers::pi, lambda = 10.0;
+  const BangBang p(kIxx, angle, 60.0, lambda);
+  const auto sw = p.switch_times();
+  const double edges[4] = {0, sw[0], sw[1], p.final_time()};
+  const double cmds[3] = {60.0, -60.0, 60.0};
+  double th = 0, w = 0, M = 0;
+  for (int ph = 0; ph < 3; ++ph) {
+    const int n = 20000;
+    const double h = (edges[ph + 1] - edges[ph]) / n, c = cmds[ph];
+    auto dw = [&](double M_) { return M_ / kIxx; };
+    auto dM = [&](double M_) { return lambda * (c - M_); };
+    for (int i = 0; i < n; ++i) {
+      const double a1 = w, b1 = dw(M), c1 = dM(M);
+      const double a2 = w + h / 2 * b1, b2 = dw(M + h / 2 * c1), c2 = dM(M + h / 2 * c1);
+      const double a3 = w + h / 2 * b2, b3 = dw(M + h / 2 * c2), c3 = dM(M + h / 2 * c2);
+      const double a4 = w + h * b3, b4 = dw(M + h * c3), c4 = dM(M + h * c3);
+      th += h / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
+      w += h / 6 * (b1 + 2 * b2 + 2 * b3 + b4);
+      M += h / 6 * (c1 + 2 * c2 + 2 * c3 + c4);
+    }
+  }
+  // The test: angle error below 1e-6 rad, rate below 1e-6 rad/s, at t_f.
+  EXPECT_NEAR(th, angle, 1e-6);
+  EXPECT_NEAR(w, 0.0, 1e-6);
+  EXPECT_NEAR(M, 0.0, 1e-6);
+  std::printf("integrated end state: angle error %.2e rad, rate %.2e rad/s, moment %.2e\n", th - angle, w, M);
+  // And the closed form itself is at rest at t_f.
+  const AxisState end = p.At(p.final_time() - 1e-12);
+  EXPECT_NEAR(end.angle, angle, 1e-9);
+  EXPECT_NEAR(end.rate, 0.0, 1e-9);
+}
+
+TEST(BangBang, IdealActuatorIsSymmetric) {
+  const BangBang p(2.0, -1.0, 3.0, 0.0);
+  const double T = 2 * std::sqrt(1.0 * 2.0 / 3.0);
+  EXPECT_NEAR(p.final_time(), T, 1e-15);
+  EXPECT_NEAR(p.At(T / 2).rate, -3.0 / 2.0 * T / 2, 1e-14);  // negative angle: mirrored
+  EXPECT_NEAR(p.At(T).angle, -1.0, 1e-15);
+}
+
+TEST(Cycloid, RestToRest) {
+  const Cycloid c(5.0, 2.0, 4.0);
+  EXPECT_NEAR(c.At(0).rate, 0.0, 1e-15);
+  EXPECT_NEAR(c.At(4.0).angle, 2.0, 1e-15);
+  EXPECT_NEAR(c.At(2.0).rate, 1.0, 1e-14);  // peak 2 angle / T
+  EXPECT_NEAR(c.At(1.0).moment, 5.0 * c.At(1.0).accel, 1e-14);
+}
+
+}  // namespace
+}  // namespace scole::maneuver
