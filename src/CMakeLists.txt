@@ -30,8 +30,8 @@ scole_module(dynamics SOURCES dynamics/inertia_integrals.cpp dynamics/nonlinear_
 scole_module(maneuver SOURCES maneuver/profile.cpp DEPS scole::core)
 scole_module(io SOURCES io/yaml_reader.cpp io/model_file.cpp io/json.cpp
              DEPS scole::model PRIVATE_DEPS yaml-cpp::yaml-cpp)
-scole_module(sim SOURCES sim/scenario_file.cpp sim/modal_job.cpp
-             DEPS scole::io PRIVATE_DEPS yaml-cpp::yaml-cpp)
+scole_module(sim SOURCES sim/scenario_file.cpp sim/modal_job.cpp sim/simulation_job.cpp
+             DEPS scole::io scole::dynamics scole::maneuver PRIVATE_DEPS yaml-cpp::yaml-cpp)
 
 add_library(scole_scole INTERFACE)
 add_library(scole::scole ALIAS scole_scole)

@@ -10,6 +10,7 @@
 #include "scole/io/json.hpp"
 #include "scole/sim/modal_job.hpp"
 #include "scole/sim/scenario.hpp"
+#include "scole/sim/simulation_job.hpp"
 #include "scole/version.hpp"
 
 namespace {
@@ -17,10 +18,11 @@ namespace {
 constexpr const char* kUsage = R"(usage: scole-sim CONFIG.yaml [-o DIR] [--quiet]
        scole-sim --help | --version
 
-Runs the scenario in CONFIG.yaml (docs/config.md): mass properties, static equilibrium under
-gravity (laboratory) and natural modes, printed beside the paper's values.
+Runs the scenario in CONFIG.yaml (docs/config.md): without a 'simulation' section, the mass
+properties, static equilibrium under gravity (laboratory) and natural modes beside the paper's
+values; with one, the maneuver and the equations of motion integrated with CVODE.
 
-  -o DIR      write DIR/summary.json and DIR/modes.csv (written whole, or not at all)
+  -o DIR      write DIR/summary.json and DIR/modes.csv or DIR/history.csv (whole, or not at all)
   --quiet     print nothing but errors
   --help      this text
   --version   the program's version
@@ -72,14 +74,21 @@ int main(int argc, char** argv) {
   }
   try {
     const scole::sim::Scenario scenario = scole::sim::LoadScenario(a.config);
-    const scole::sim::ModalJobResult r = scole::sim::RunModalJob(scenario);
-    if (!a.out_dir.empty()) {
-      scole::io::AtomicOutputs out(a.out_dir);
+    scole::io::AtomicOutputs out(a.out_dir);
+    std::string report;
+    if (scenario.simulation) {
+      const scole::sim::SimulationJobResult r = scole::sim::RunSimulationJob(scenario);
+      out.Add("summary.json", r.summary.Dump());
+      out.Add("history.csv", r.history_csv);
+      report = r.report;
+    } else {
+      const scole::sim::ModalJobResult r = scole::sim::RunModalJob(scenario);
       out.Add("summary.json", r.summary.Dump());
       out.Add("modes.csv", r.modes_csv);
-      out.Commit();
+      report = r.report;
     }
-    if (!a.quiet) std::cout << r.report;
+    if (!a.out_dir.empty()) out.Commit();
+    if (!a.quiet) std::cout << report;
     return 0;
   } catch (const scole::InputError& e) {
     std::cerr << "scole-sim: error: " << e.what() << "\n";

@@ -8,6 +8,15 @@ namespace scole::sim {
 
 using io::detail::YamlReader;
 
+const char* ToString(SimulationConfig::Equations e) {
+  switch (e) {
+    case SimulationConfig::Equations::kNonlinear: return "nonlinear";
+    case SimulationConfig::Equations::kFirstOrder: return "first_order";
+    case SimulationConfig::Equations::kQuasiModal: return "quasi_modal";
+  }
+  return "?";
+}
+
 const char* ToString(EnvironmentType t) {
   switch (t) {
     case EnvironmentType::kSpace: return "space";
@@ -60,7 +69,7 @@ PaperReference LoadReference(const std::string& path, const model::ModelSpec& mo
 
 Scenario LoadScenario(const std::string& path) {
   const YamlReader root = YamlReader::Load(path);
-  root.ExpectMap({"model", "environment", "modes", "reference"});
+  root.ExpectMap({"model", "environment", "modes", "reference", "simulation", "maneuver"});
   Scenario s;
   s.file = path;
   const YamlReader mr = root["model"];
@@ -106,6 +115,77 @@ Scenario LoadScenario(const std::string& path) {
     s.modes.preload = m.Get("preload", true);
     s.modes.rigid_gravity = m.Get("rigid_gravity", true);
     s.modes.rotation_coupling = m.Get("rotation_coupling", true);
+  }
+  if (root.Has("simulation")) {
+    const YamlReader r = root["simulation"];
+    r.ExpectMap({"equations", "modes", "stiffening", "duration", "output_step", "damping_ratio",
+                 "solver", "initial"});
+    SimulationConfig c;
+    if (r.Has("equations")) {
+      const std::string e = r["equations"].AsChoice({"nonlinear", "first_order", "quasi_modal"});
+      c.equations = e == "nonlinear" ? SimulationConfig::Equations::kNonlinear
+                    : e == "first_order" ? SimulationConfig::Equations::kFirstOrder
+                                         : SimulationConfig::Equations::kQuasiModal;
+    }
+    c.modes = r.Get("modes", c.modes);
+    if (c.modes < 0 || c.modes > 2000) r["modes"].Fail("out of range", std::to_string(c.modes), "0 to 2000");
+    if (r.Has("stiffening"))
+      c.consistent_stiffening = r["stiffening"].AsChoice({"consistent", "conventional"}) == "consistent";
+    if (r.Has("duration")) c.duration = r["duration"].Positive();
+    if (r.Has("output_step")) c.output_step = r["output_step"].Positive();
+    if (r.Has("damping_ratio")) c.damping_ratio = r["damping_ratio"].Positive(true);
+    if (c.damping_ratio >= 1) r["damping_ratio"].Fail("out of range", std::to_string(c.damping_ratio), "0 <= ratio < 1");
+    if (r.Has("solver")) {
+      const YamlReader v = r["solver"];
+      v.ExpectMap({"method", "rtol", "atol", "max_order"});
+      if (v.Has("method")) c.method = v["method"].AsChoice({"bdf", "adams"});
+      if (v.Has("rtol")) c.rtol = v["rtol"].Positive();
+      if (c.rtol >= 1) v["rtol"].Fail("out of range", std::to_string(c.rtol), "0 < rtol < 1");
+      if (v.Has("atol")) c.atol = v["atol"].Positive();
+      c.max_order = v.Get("max_order", 0);
+      if (c.max_order < 0 || c.max_order > 12) v["max_order"].Fail("out of range", std::to_string(c.max_order), "0 (default) to 12");
+    }
+    if (r.Has("initial")) {
+      const YamlReader v = r["initial"];
+      v.ExpectMap({"angular_velocity", "mode_amplitude"});
+      if (v.Has("angular_velocity")) c.initial_angular_velocity = v["angular_velocity"].AsVec3();
+      if (v.Has("mode_amplitude")) c.initial_mode_amplitude = v["mode_amplitude"].AsDouble();
+    }
+    if (s.environment.type != EnvironmentType::kSpace)
+      r.Fail("simulations run in free space for now (the laboratory and orbit arrive next)",
+             ToString(s.environment.type), "environment.type: space");
+    s.simulation = c;
+  }
+  if (root.Has("maneuver")) {
+    const YamlReader r = root["maneuver"];
+    r.ExpectMap({"type", "axis", "angle_deg", "max_moment", "actuator_rate", "duration", "about"});
+    ManeuverConfig& m = s.maneuver;
+    const std::string t = r["type"].AsChoice({"none", "bang_bang", "cycloid"});
+    m.type = t == "none" ? ManeuverConfig::Type::kNone
+             : t == "bang_bang" ? ManeuverConfig::Type::kBangBang : ManeuverConfig::Type::kCycloid;
+    if (m.type != ManeuverConfig::Type::kNone) {
+      const YamlReader ax = r["axis"];
+      if (ax.node().IsScalar()) {
+        const std::string a = ax.AsChoice({"x", "y", "z"});
+        m.axis = a == "x" ? Vec3::UnitX() : a == "y" ? Vec3::UnitY() : Vec3::UnitZ();
+      } else {
+        m.axis = ax.AsVec3();
+        if (m.axis.norm() == 0) ax.Fail("zero axis", "", "a non-zero vector or x, y, z");
+        m.axis.normalize();
+      }
+      m.angle = r["angle_deg"].AsDouble() * 3.14159265358979323846 / 180;
+      if (m.angle == 0) r["angle_deg"].Fail("zero angle", "0", "a non-zero angle");
+      if (m.type == ManeuverConfig::Type::kBangBang) {
+        m.max_moment = r["max_moment"].Positive();
+        if (r.Has("actuator_rate")) m.actuator_rate = r["actuator_rate"].Positive(true);
+      } else {
+        m.duration = r["duration"].Positive();
+      }
+      m.about = r.Get("about", std::string("center_of_mass"));
+      if (m.about != "center_of_mass" && !s.model.FindPoint(m.about))
+        r["about"].Fail("unknown point", m.about, "center_of_mass or a name under the model's 'points'");
+    }
+    if (!s.simulation) r.Fail("a maneuver needs a 'simulation' section");
   }
   if (root.Has("reference")) {
     const YamlReader r = root["reference"];

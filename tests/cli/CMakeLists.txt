@@ -45,9 +45,15 @@ foreach(config IN LISTS smoke_configs)
   else()
     set(env space)
   endif()
+  if(text MATCHES "\nsimulation:")
+    set(kind simulation)
+  else()
+    set(kind modal)
+  endif()
   add_test(NAME cli_smoke.${name}
            COMMAND ${CMAKE_COMMAND} -DSIM=${sim} -DCONFIG=${config} -DWORK=${cli_work}/smoke.${name}
                    -DENVIRONMENT=${env} -DPYTHON=${cli_python} -DCHECKER=${cli_dir}/check_summary.py
+                   -DKIND=${kind} -DCHECKER_SIMULATION=${cli_dir}/check_simulation.py
                    -P ${cli_dir}/check_smoke.cmake)
   set_tests_properties(cli_smoke.${name} PROPERTIES LABELS "cli;smoke" TIMEOUT 300)
 endforeach()

@@ -27,6 +27,38 @@ struct ModesConfig {
   bool rotation_coupling = true;  ///< laboratory: gravity vector turning in the body frame
 };
 
+/// The maneuver (zero-order motion, Sec. VI/VIII): a rest-to-rest rotation about a body axis
+/// through a point.
+struct ManeuverConfig {
+  enum class Type { kNone, kBangBang, kCycloid } type = Type::kNone;
+  Vec3 axis = Vec3::UnitX();  ///< body axis (unit)
+  double angle = 0;           ///< [rad]
+  double max_moment = 0;      ///< bang-bang [force length]
+  double actuator_rate = 10;  ///< lambda of dM/dt = lambda (M_cmd - M) [1/s]; 0: ideal
+  double duration = 0;        ///< cycloid [s]
+  std::string about = "center_of_mass";  ///< rotation point: center_of_mass or a point name
+};
+
+/// Time integration of the equations of motion (free space).
+struct SimulationConfig {
+  enum class Equations { kNonlinear, kFirstOrder, kQuasiModal } equations = Equations::kQuasiModal;
+  int modes = 20;            ///< quasi-modal: pre-maneuver modes (rigid included);
+                             ///< nonlinear: clamped appendage modes as admissible functions (0: all)
+  bool consistent_stiffening = false;
+  double duration = 0;       ///< [s]; 0: maneuver end + 2 s
+  double output_step = 0.01; ///< [s]
+  double damping_ratio = 0;  ///< modal damping of the appendage (nonlinear)
+  std::string method = "bdf";
+  double rtol = 1e-8, atol = 1e-10;
+  int max_order = 0;
+  // Initial state (nonlinear): body angular velocity [rad/s] and a deformation in the lowest
+  // clamped appendage mode (amplitude of the mass-normalised mode).
+  Vec3 initial_angular_velocity = Vec3::Zero();
+  double initial_mode_amplitude = 0;
+};
+
+const char* ToString(SimulationConfig::Equations e);
+
 /// Values the paper prints, to show beside the results (data/reference/*.yaml).
 struct PaperReference {
   std::string source;
@@ -43,6 +75,8 @@ struct Scenario {
   EnvironmentConfig environment;
   ModesConfig modes;
   std::optional<PaperReference> reference;
+  std::optional<SimulationConfig> simulation;  ///< present: a simulation run, else the modal job
+  ManeuverConfig maneuver;
 };
 
 /// Loads a scenario and the files it names. Throws InputError.

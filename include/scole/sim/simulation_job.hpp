@@ -1,0 +1,22 @@
+#pragma once
+/// @file simulation_job.hpp
+/// The time-integration job of a scenario (free space): the maneuver planned as a rigid-body
+/// rotation, then the nonlinear equations (Eq. 18), the first-order equations (Eq. 50) or their
+/// quasi-modal form (Eq. 67) integrated with CVODE; time histories and a summary.
+#include <string>
+
+#include "scole/io/json.hpp"
+#include "scole/sim/scenario.hpp"
+
+namespace scole::sim {
+
+struct SimulationJobResult {
+  io::Json summary;         ///< summary.json (docs/results.md)
+  std::string history_csv;  ///< history.csv
+  std::string report;
+};
+
+/// Throws InputError or NumericalError (the CVODE flag and the last good time).
+SimulationJobResult RunSimulationJob(const Scenario& scenario);
+
+}  // namespace scole::sim

@@ -1,0 +1,204 @@
+#include "scole/sim/simulation_job.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include "scole/dynamics/first_order.hpp"
+#include "scole/dynamics/nonlinear_free.hpp"
+#include "scole/maneuver/profile.hpp"
+
+namespace scole::sim {
+namespace {
+
+std::string Fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+// The zero-order motion: rotation theta(t) about axis e through point P (body frame).
+struct Reference {
+  std::unique_ptr<maneuver::RotationProfile> profile;
+  Vec3 e = Vec3::UnitX(), P = Vec3::Zero();
+  maneuver::AxisState At(double t) const { return profile ? profile->At(t) : maneuver::AxisState{}; }
+  void Motion(double t, dynamics::ReferenceMotion& r) const {
+    const maneuver::AxisState a = At(t);
+    r.w = a.rate * e;
+    r.dw = a.accel * e;
+    r.V = -r.w.cross(P);  // O turns about P
+    r.dV = -r.dw.cross(P);
+  }
+};
+
+}  // namespace
+
+SimulationJobResult RunSimulationJob(const Scenario& s) {
+  const SimulationConfig& c = *s.simulation;
+  const model::Spacecraft sc = model::Spacecraft::Build(s.model, {false, 0.0});
+  const dynamics::InertiaIntegrals ii = dynamics::ComputeInertiaIntegrals(sc);
+  const model::MassProperties mp = sc.Mass();
+
+  Reference ref;
+  const ManeuverConfig& m = s.maneuver;
+  ref.e = m.axis;
+  ref.P = (m.about == "center_of_mass") ? mp.center_of_mass : s.model.FindPoint(m.about)->x;
+  const double I_axis = m.axis.dot(mp.InertiaAbout(ref.P) * m.axis);
+  if (m.type == ManeuverConfig::Type::kBangBang)
+    ref.profile = std::make_unique<maneuver::BangBang>(I_axis, m.angle, m.max_moment, m.actuator_rate);
+  else if (m.type == ManeuverConfig::Type::kCycloid)
+    ref.profile = std::make_unique<maneuver::Cycloid>(I_axis, m.angle, m.duration);
+  const double t_man = ref.profile ? ref.profile->final_time() : 0.0;
+  const double t_end = c.duration > 0 ? c.duration : t_man + 2.0;
+
+  integrate::CvodeOptions co;
+  co.method = c.method == "adams" ? integrate::Method::kAdams : integrate::Method::kBdf;
+  co.rtol = c.rtol;
+  co.atol = c.atol;
+  co.max_order = c.max_order;
+  co.Validate();
+  const dynamics::Stiffening stiff =
+      c.consistent_stiffening ? dynamics::Stiffening::kConsistent : dynamics::Stiffening::kConventional;
+
+  std::vector<double> times;
+  const int steps = std::max(1, static_cast<int>(std::round(t_end / c.output_step)));
+  for (int i = 1; i <= steps; ++i) times.push_back(t_end * i / steps);
+
+  std::ostringstream csv;
+  csv << "time [s],theta_ref [rad],rate_ref [rad/s],moment_ref [" << s.model.units.force << " "
+      << s.model.units.length << "],vibration energy [" << s.model.units.force << " " << s.model.units.length << "]";
+  const bool nonlinear = c.equations == SimulationConfig::Equations::kNonlinear;
+  if (nonlinear) csv << ",total energy [" << s.model.units.force << " " << s.model.units.length << "],|H| [angular momentum]";
+  csv << "\n";
+  double e_final = 0, e_peak = 0, dE = 0, dH = 0, peak_rate = 0;
+  auto row = [&](double t, double evib, double etot, double H) {
+    const maneuver::AxisState a = ref.At(t);
+    peak_rate = std::max(peak_rate, std::abs(a.rate));
+    csv << Fmt("%.6g", t) << "," << Fmt("%.10g", a.angle) << "," << Fmt("%.10g", a.rate) << ","
+        << Fmt("%.8g", a.moment) << "," << Fmt("%.8g", evib);
+    if (nonlinear) csv << "," << Fmt("%.12g", etot) << "," << Fmt("%.12g", H);
+    csv << "\n";
+    e_final = evib;
+    e_peak = std::max(e_peak, evib);
+  };
+
+  const auto wall0 = std::chrono::steady_clock::now();
+  integrate::IntegrationResult res;
+  integrate::CvodeStats stats;
+  int dof = 0;
+  auto vib = [&](const Eigen::Ref<const Vec>& q, const Eigen::Ref<const Vec>& qd) {
+    return 0.5 * q.dot(ii.K_A * q) + 0.5 * qd.dot(ii.M_A * qd);
+  };
+  if (nonlinear) {
+    const dynamics::InertiaIntegrals iin =
+        c.modes > 0 ? dynamics::Project(ii, dynamics::ClampedAppendageModes(ii, c.modes)) : ii;
+    dynamics::NonlinearFreeOptions opt;
+    opt.damping_ratio = c.damping_ratio;
+    if (ref.profile)  // shuttle-only actuation: the zero-order resultants (Eq. 44) on the body
+      opt.loads = [&](double t, const Eigen::Ref<const Vec>&, dynamics::Loads& L) {
+        dynamics::ReferenceMotion r;
+        ref.Motion(t, r);
+        const Vec3 p0 = iin.m * r.V + r.w.cross(iin.S0), h0 = iin.S0.cross(r.V) + iin.I0 * r.w;
+        L.force = iin.m * r.dV - iin.S0.cross(r.dw) + r.w.cross(p0);
+        L.moment = iin.S0.cross(r.dV) + iin.I0 * r.dw + r.w.cross(h0) + r.V.cross(p0);
+      };
+    dynamics::NonlinearFree sys(iin, opt);
+    dof = 6 + iin.n;
+    Vec q0 = Vec::Zero(iin.n);
+    if (c.initial_mode_amplitude != 0) q0 = c.initial_mode_amplitude * dynamics::ClampedAppendageModes(iin, 1).col(0);
+    const Vec y0 = dynamics::MakeFreeState(sys, Vec3::Zero(), Eigen::Quaterniond::Identity(), q0, Vec3::Zero(),
+                                           c.initial_angular_velocity, Vec());
+    const double E0 = sys.Energy(y0);
+    const Vec3 H0 = sys.AngularMomentum(y0);
+    integrate::CvodeIntegrator cv(sys, co);
+    row(0, sys.VibrationEnergy(y0), E0, H0.norm());
+    res = cv.Integrate(0, y0, times, [&](double t, const Vec& y) {
+      const double E = sys.Energy(y);
+      const Vec3 H = sys.AngularMomentum(y);
+      if (!ref.profile) {
+        dE = std::max(dE, std::abs(E - E0) / std::abs(E0));
+        dH = std::max(dH, (H - H0).norm() / H0.norm());
+      }
+      row(t, sys.VibrationEnergy(y), E, H.norm());
+    });
+    stats = cv.stats();
+  } else {
+    std::unique_ptr<dynamics::LinearizedEquations> eq;
+    const dynamics::QuasiModal* qm = nullptr;
+    if (c.equations == SimulationConfig::Equations::kFirstOrder) {
+      eq = std::make_unique<dynamics::FirstOrderFree>(ii, stiff);
+    } else {
+      auto p = std::make_unique<dynamics::QuasiModal>(ii, stiff, c.modes > 0 ? c.modes : 20);
+      qm = p.get();
+      eq = std::move(p);
+    }
+    dof = eq->dof();
+    dynamics::FirstOrderOde ode(*eq, [&](double t, dynamics::ReferenceMotion& r) { ref.Motion(t, r); }, true);
+    integrate::CvodeIntegrator cv(ode, co);
+    const int N = eq->dof();
+    row(0, 0, 0, 0);
+    res = cv.Integrate(0, Vec::Zero(ode.size()), times, [&](double t, const Vec& y) {
+      if (qm) {
+        const Vec x = qm->Expand(y.head(N)), xd = qm->Expand(y.tail(N));
+        row(t, vib(x.tail(ii.n), xd.tail(ii.n)), 0, 0);
+      } else {
+        row(t, vib(y.segment(6, ii.n), y.segment(N + 6, ii.n)), 0, 0);
+      }
+    });
+    stats = cv.stats();
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (!res.ok)
+    throw NumericalError("CVODE failed: " + res.message + " (last good time " + Fmt("%.6g", res.last_good_time) + " s)",
+                         res.flag, res.last_good_time);
+
+  SimulationJobResult out;
+  io::Json& j = out.summary;
+  j["units"] = s.model.units.name;
+  j["scenario"] = s.file;
+  j["environment"] = ToString(s.environment.type);
+  io::Json& js = j["simulation"];
+  js["equations"] = ToString(c.equations);
+  js["dof"] = dof;
+  js["steps"] = static_cast<int>(stats.steps);
+  js["rhs_evals"] = static_cast<int>(stats.rhs_evals);
+  js["jacobian_evals"] = static_cast<int>(stats.jac_evals);
+  js["wall_time_s"] = wall;
+  js["end_time"] = t_end;
+  js["stiffening"] = c.consistent_stiffening ? "consistent" : "conventional";
+  js["solver"]["method"] = c.method;
+  js["solver"]["rtol"] = c.rtol;
+  js["solver"]["atol"] = c.atol;
+  j["energy"]["final"] = e_final;
+  j["energy"]["peak"] = e_peak;
+  if (ref.profile) {
+    j["maneuver"]["final_time"] = t_man;
+    j["maneuver"]["switch_times"] = ref.profile->switch_times();
+    j["maneuver"]["peak_rate"] = peak_rate;
+    j["maneuver"]["inertia_about_axis"] = I_axis;
+  } else if (nonlinear) {
+    j["conservation"]["energy_rel_drift"] = dE;
+    j["conservation"]["momentum_rel_drift"] = dH;
+  }
+  std::ostringstream rep;
+  rep << "scole-sim: " << s.model.name << ", " << ToString(s.environment.type) << ", " << ToString(c.equations)
+      << " equations, " << dof << " DOFs, " << stats.steps << " steps, " << stats.rhs_evals << " RHS evaluations, "
+      << Fmt("%.3f", wall) << " s\n";
+  if (ref.profile) {
+    rep << "maneuver: " << Fmt("%.1f", m.angle * 180 / 3.14159265358979323846) << " deg, ends "
+        << Fmt("%.4f", t_man) << " s";
+    for (double ts : ref.profile->switch_times()) rep << ", switch " << Fmt("%.4f", ts) << " s";
+    rep << ", peak rate " << Fmt("%.4f", peak_rate) << " rad/s\n";
+  } else if (nonlinear) {
+    rep << "conservation: energy " << Fmt("%.2e", dE) << ", angular momentum " << Fmt("%.2e", dH) << " (max relative drift)\n";
+  }
+  rep << "vibration energy: final " << Fmt("%.6g", e_final) << ", peak " << Fmt("%.6g", e_peak) << " ["
+      << s.model.units.force << " " << s.model.units.length << "]\n";
+  out.history_csv = csv.str();
+  out.report = rep.str();
+  return out;
+}
+
+}  // namespace scole::sim
