@@ -89,26 +89,10 @@ double ElasticResidual(const SpMat& K, const SpMat& M, const ModalResult& r, dou
 namespace {
 ModalResult LowestModesRaw(const SpMat& K, const SpMat& M, int count, double shift);
 
-// Rayleigh-Ritz on the computed subspace: M-orthonormalise the vectors (X^T M X = L L^T,
-// X <- X L^-T), then diagonalise X^T K X. Restores X^T M X = 1 and K-orthogonality to
-// round-off where a near-singular shift left the vectors slightly off (rigid-body modes).
-void RayleighRitz(const SpMat& K, const SpMat& M, ModalResult& r) {
-  const Mat& X = r.eigenvectors;
-  const Mat Mr = X.transpose() * (M * X);
-  const Eigen::LLT<Mat> llt(0.5 * (Mr + Mr.transpose()));
-  if (llt.info() != Eigen::Success) return;
-  const Mat Xo = llt.matrixU().solve(X.transpose()).transpose();  // X L^-T
-  const Mat Kr = Xo.transpose() * (K * Xo);
-  Eigen::SelfAdjointEigenSolver<Mat> es(0.5 * (Kr + Kr.transpose()));
-  r.eigenvalues = es.eigenvalues();
-  r.eigenvectors = Xo * es.eigenvectors();
-}
 }  // namespace
 
 ModalResult LowestModes(const SpMat& K, const SpMat& M, int count, double shift) {
-  ModalResult r = LowestModesRaw(K, M, count, shift);
-  RayleighRitz(K, M, r);
-  return r;
+  return LowestModesRaw(K, M, count, shift);
 }
 
 namespace {
@@ -117,13 +101,15 @@ ModalResult LowestModesRaw(const SpMat& K, const SpMat& M, int count, double shi
   count = std::min(count, n);
   // Dense shift-invert up to a few hundred DOFs: robust for any conditioning (the lowest
   // modes are the largest eigenvalues of L^-1 M L^-T), 30-50 ms at 300 DOFs.
-  if (n <= 3 * count + 20 || n <= 400) return Dense(K, M, count, shift);
-  // With a singular K and a shift very close to zero, K - shift M is nearly singular and the
+  const bool dense = n <= 3 * count + 20 || n <= 400;
+  auto solve = [&](double sigma) { return dense ? Dense(K, M, count, sigma) : SpectraModes(K, M, count, sigma); };
+  // With a singular K and a shift very close to zero, K - shift M is nearly singular: the
+  // dense vectors lose M-orthogonality (~eps / |shift|) and the
   // Lanczos iteration can report success on inaccurate elastic pairs (tests/fe: a free-free
   // beam at shift -1e-6 lambda_1 is off by up to 0.44 in lambda; the error grows as
   // eps lambda_max / |shift|). So when the shift is tiny against the lowest elastic eigenvalue
   // found, solve again at a tenth of it, where the error is ~1e-10.
-  ModalResult r = SpectraModes(K, M, count, shift);
+  ModalResult r = solve(shift);
   const double top = r.eigenvalues.cwiseAbs().maxCoeff();
   double lowest = top;
   for (Eigen::Index j = 0; j < r.eigenvalues.size(); ++j)
@@ -131,7 +117,7 @@ ModalResult LowestModesRaw(const SpMat& K, const SpMat& M, int count, double shi
   if (std::abs(shift) >= 1e-2 * lowest) return r;
   // Keep whichever solution has the smaller residual on its elastic pairs (for extremely
   // stiff models the first may be the better one).
-  ModalResult r2 = SpectraModes(K, M, count, std::min(shift, -0.1 * lowest));
+  ModalResult r2 = solve(std::min(shift, -0.1 * lowest));
   return ElasticResidual(K, M, r2, top) < ElasticResidual(K, M, r, top) ? r2 : r;
 }
 }  // namespace

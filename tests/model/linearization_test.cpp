@@ -146,14 +146,18 @@ TEST_P(MastOnPinnedBody, TiltAndMastBendingMatchTheClosedForm) {
   AddPoint(s, "A", Vec3(0, 0, -a));
   AddPoint(s, "tip", Vec3(0, 0, -a - L));
   s.bodies[0].attached = {"A"};
-  AddSection(s, "mast", 1e12, EI, 1e-9);
+  // Mast: axial stretch under the tip weight 5e-8 of L; mass 1e-7 kg/m (its effect on the
+  // frequencies ~ m_mast / (3 m_t) = 2e-7). Stiffer or lighter parts would only make the
+  // eigenproblem ill-conditioned (condition ~ k_max / m_min), not the test sharper.
+  AddSection(s, "mast", 1e9, EI, 1e-7);
   // Mesh fine enough that k L / n <= 0.2 (k = sqrt(N/EI)): the Hermite elements' error in the
   // tensioned stiffness goes as (k L / n)^4, below 1e-6 here.
   const double kL = std::sqrt(mt * kG / EI) * L;
   AddMember(s, "mast", "A", "tip", "mast", std::max(16, static_cast<int>(std::ceil(5 * kL))));
   s.lumped_masses.push_back({"tipmass", "tip", mt, "", {}});
-  // Suspension: 1 cm, EA and EI huge -> B is held to 1e-9 of the motion.
-  AddSection(s, "stiff", 1e14, 1e10, 1e-9);
+  // Suspension: 1 cm, lateral stiffness 3 EI / L^3 = 3e10 N/m, axial EA / L = 1e10 N/m, against
+  // the tilt stiffness ~5 N m: B is held to ~1e-10 of the motion.
+  AddSection(s, "stiff", 1e8, 1e4, 1e-6);
   AddMember(s, "cable", "ceiling", "B", "stiff", 1);
   // Height of B above the sagged centre of mass of body + tip mass.
   const double zc = -mt * (a + L) / (Mb + mt);
@@ -172,7 +176,7 @@ TEST_P(MastOnPinnedBody, TiltAndMastBendingMatchTheClosedForm) {
   const std::vector<double> got = NonzeroOmegas(modes, 1e-8);
   ASSERT_GE(got.size(), 4u);
   // Both tilt planes are alike (I_b the same about x and y). Tolerance 1e-6: the mesh
-  // error above, suspension compliance ~1e-9, mast mass 1e-9.
+  // error above, suspension compliance ~1e-10, mast mass ~2e-7.
   EXPECT_NEAR(got[0] / w[0], 1.0, 1e-6);
   EXPECT_NEAR(got[1] / w[0], 1.0, 1e-6);
   EXPECT_NEAR(got[2] / w[1], 1.0, 1e-6);
