@@ -1,0 +1,45 @@
+// The 180-degree SCOLE roll of Sec. VIII (3.86 s maneuver + 2.14 s coast) with each set of
+// equations. Run: build/bench/scole_roll_bench (results in docs/performance.md).
+#include <benchmark/benchmark.h>
+
+#include "scole/sim/scenario.hpp"
+#include "scole/sim/simulation_job.hpp"
+
+namespace {
+
+scole::sim::Scenario Roll(scole::sim::SimulationConfig::Equations e, int modes, double rtol) {
+  scole::sim::Scenario s =
+      scole::sim::LoadScenario(std::string(SCOLE_SOURCE_DIR) + "/data/configs/scole-roll180.yaml");
+  s.simulation->equations = e;
+  s.simulation->modes = modes;
+  s.simulation->rtol = rtol;
+  s.simulation->atol = rtol * 1e-2;
+  return s;
+}
+
+void Run(benchmark::State& state, const scole::sim::Scenario& s) {
+  double steps = 0, rhs = 0, energy = 0;
+  for (auto _ : state) {
+    const auto r = scole::sim::RunSimulationJob(s);
+    benchmark::DoNotOptimize(r.history_csv.data());
+    const std::string j = r.summary.Dump();
+    steps = std::stod(j.substr(j.find("\"steps\": ") + 9));
+    rhs = std::stod(j.substr(j.find("\"rhs_evals\": ") + 13));
+    energy = std::stod(j.substr(j.find("\"final\": ") + 9));
+  }
+  state.counters["steps"] = steps;
+  state.counters["rhs"] = rhs;
+  state.counters["E_final"] = energy;
+}
+
+void BM_QuasiModal20(benchmark::State& state) {
+  Run(state, Roll(scole::sim::SimulationConfig::Equations::kQuasiModal, 20, state.range(0) == 6 ? 1e-6 : 1e-8));
+}
+BENCHMARK(BM_QuasiModal20)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond);
+
+void BM_Nonlinear20ClampedModes(benchmark::State& state) {
+  Run(state, Roll(scole::sim::SimulationConfig::Equations::kNonlinear, 20, state.range(0) == 6 ? 1e-6 : 1e-8));
+}
+BENCHMARK(BM_Nonlinear20ClampedModes)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond);
+
+}  // namespace
