@@ -1,3 +1,4 @@
 scole_test(dynamics_inertia_test inertia_integrals_test.cpp)
 scole_test(dynamics_nonlinear_free_test nonlinear_free_test.cpp)
 scole_test(dynamics_first_order_test first_order_test.cpp)
+scole_test(dynamics_no_allocation_test no_allocation_test.cpp)
