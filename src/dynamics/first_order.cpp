@@ -142,7 +142,7 @@ std::array<Vec, 3> FirstOrderFree::DisturbanceParts(const ReferenceMotion& ref) 
 
 void FirstOrderFree::Disturbance(const ReferenceMotion& ref, Eigen::Ref<Vec> Q0) const {
   const Vec3 aO = ref.dV + ref.w.cross(ref.V);
-  Q0.noalias() = -(I_.Phi_bar.transpose() * aO);
+  Q0.noalias() = I_.Phi_bar.transpose() * (-aO);  // -(A b) would evaluate A b into a heap temporary
   Q0.noalias() -= I_.Phi_tilde.transpose() * ref.dw;
   const double w2 = ref.w.squaredNorm();
   for (int k = 0; k < 3; ++k)

@@ -1,5 +1,7 @@
 // The CVODE right-hand sides must not allocate (they run thousands of times per simulation).
-// Counts every operator new in this process while the RHS runs.
+// Counts every malloc (Eigen allocates with malloc, not operator new) in this process while the
+// right-hand sides run, through glibc's __libc_malloc. Skipped under AddressSanitizer, which
+// owns malloc itself.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -14,18 +16,29 @@ namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
-void* operator new(std::size_t n) {
+#if defined(__SANITIZE_ADDRESS__)
+#define SCOLE_COUNT_MALLOC 0
+#else
+#define SCOLE_COUNT_MALLOC 1
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* malloc(std::size_t n) {
   ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
+  return __libc_malloc(n);
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void* realloc(void* p, std::size_t n) {
+  ++g_allocations;
+  return __libc_realloc(p, n);
+}
+}
+#endif
 
 namespace scole::dynamics {
 namespace {
 
 TEST(NoAllocation, RightHandSides) {
+  if (!SCOLE_COUNT_MALLOC) GTEST_SKIP() << "malloc is AddressSanitizer's in this build";
   const model::Spacecraft sc = model::Spacecraft::Build(testing::FlexibleArms(3), {false, 0.0});
   const InertiaIntegrals ii = ComputeInertiaIntegrals(sc);
   NonlinearFreeOptions opt;
@@ -50,13 +63,15 @@ TEST(NoAllocation, RightHandSides) {
   fode.Rhs(0, x, xd);
   qode.Rhs(0, u, ud);
 
-  const long before = g_allocations.load();
-  for (int i = 0; i < 10; ++i) {
-    nl.Rhs(0.1 * i, y, yd);
-    fode.Rhs(0.1 * i, x, xd);
-    qode.Rhs(0.1 * i, u, ud);
-  }
-  EXPECT_EQ(g_allocations.load() - before, 0) << "allocations inside the right-hand sides";
+  long before = g_allocations.load();
+  for (int i = 0; i < 10; ++i) nl.Rhs(0.1 * i, y, yd);
+  EXPECT_EQ(g_allocations.load() - before, 0) << "allocations in the nonlinear right-hand side";
+  before = g_allocations.load();
+  for (int i = 0; i < 10; ++i) fode.Rhs(0.1 * i, x, xd);
+  EXPECT_EQ(g_allocations.load() - before, 0) << "allocations in the first-order right-hand side";
+  before = g_allocations.load();
+  for (int i = 0; i < 10; ++i) qode.Rhs(0.1 * i, u, ud);
+  EXPECT_EQ(g_allocations.load() - before, 0) << "allocations in the quasi-modal right-hand side";
   // The counter does count: a heap vector is seen.
   const long probe = g_allocations.load();
   Vec v(1000);
