@@ -119,7 +119,7 @@ Scenario LoadScenario(const std::string& path) {
   if (root.Has("simulation")) {
     const YamlReader r = root["simulation"];
     r.ExpectMap({"equations", "modes", "stiffening", "duration", "output_step", "damping_ratio",
-                 "solver", "initial"});
+                 "solver", "initial", "export_matrices_at"});
     SimulationConfig c;
     if (r.Has("equations")) {
       const std::string e = r["equations"].AsChoice({"nonlinear", "first_order", "quasi_modal"});
@@ -150,6 +150,14 @@ Scenario LoadScenario(const std::string& path) {
       v.ExpectMap({"angular_velocity", "mode_amplitude"});
       if (v.Has("angular_velocity")) c.initial_angular_velocity = v["angular_velocity"].AsVec3();
       if (v.Has("mode_amplitude")) c.initial_mode_amplitude = v["mode_amplitude"].AsDouble();
+    }
+    if (r.Has("export_matrices_at")) {
+      const YamlReader ex = r["export_matrices_at"];
+      ex.ExpectSequence();
+      for (std::size_t i = 0; i < ex.size(); ++i) {
+        c.export_times.push_back(ex.At(i).Positive(true));
+        if (c.export_times.size() > 100) ex.Fail("too many export times", std::to_string(ex.size()), "at most 100");
+      }
     }
     if (s.environment.type != EnvironmentType::kSpace)
       r.Fail("simulations run in free space for now (the laboratory and orbit arrive next)",

@@ -33,6 +33,19 @@ struct Reference {
   }
 };
 
+// Matrix Market "array" (dense, column-major) with a comment line.
+std::string MatrixMarket(const Mat& A, const std::string& comment) {
+  std::string s = "%%MatrixMarket matrix array real general\n% " + comment + "\n";
+  s += std::to_string(A.rows()) + " " + std::to_string(A.cols()) + "\n";
+  char b[40];
+  for (Eigen::Index c = 0; c < A.cols(); ++c)
+    for (Eigen::Index r = 0; r < A.rows(); ++r) {
+      std::snprintf(b, sizeof b, "%.17g\n", A(r, c));
+      s += b;
+    }
+  return s;
+}
+
 }  // namespace
 
 SimulationJobResult RunSimulationJob(const Scenario& s) {
@@ -196,6 +209,25 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
   }
   rep << "vibration energy: final " << Fmt("%.6g", e_final) << ", peak " << Fmt("%.6g", e_peak) << " ["
       << s.model.units.force << " " << s.model.units.length << "]\n";
+  if (!c.export_times.empty()) {
+    // Eq. 50 at each export time, full order: x = [R_1 | beta | q] (body frame, units of the model).
+    const dynamics::FirstOrderFree full(ii, stiff);
+    for (double t : c.export_times) {
+      dynamics::ReferenceMotion r;
+      ref.Motion(t, r);
+      const auto mats = full.Assemble(r);
+      Vec F(full.dof());
+      full.Forcing(r, F);
+      const std::string tag = "matrices-t" + Fmt("%.4f", t) + "-";
+      const std::string what = " of Eq. 50 at t = " + Fmt("%.6g", t) + " s, x = [R_1 | beta | q], " + s.model.units.name;
+      out.matrices.emplace_back(tag + "M.mtx", MatrixMarket(mats.M, "M" + what));
+      out.matrices.emplace_back(tag + "G.mtx", MatrixMarket(mats.G, "G" + what));
+      out.matrices.emplace_back(tag + "K_S.mtx", MatrixMarket(mats.K_S, "K_S" + what));
+      out.matrices.emplace_back(tag + "K_NS.mtx", MatrixMarket(mats.K_NS, "K_NS" + what));
+      out.matrices.emplace_back(tag + "F.mtx", MatrixMarket(F, "F* (maneuver disturbance)" + what));
+    }
+    j["simulation"]["exported_matrices"] = static_cast<int>(out.matrices.size());
+  }
   out.history_csv = csv.str();
   out.report = rep.str();
   return out;

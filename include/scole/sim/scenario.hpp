@@ -55,6 +55,8 @@ struct SimulationConfig {
   // clamped appendage mode (amplitude of the mass-normalised mode).
   Vec3 initial_angular_velocity = Vec3::Zero();
   double initial_mode_amplitude = 0;
+  /// Times at which to export M, G, K_S, K_NS and F* of Eq. 50 (full order) as Matrix Market.
+  std::vector<double> export_times;
 };
 
 const char* ToString(SimulationConfig::Equations e);

@@ -4,6 +4,8 @@
 /// rotation, then the nonlinear equations (Eq. 18), the first-order equations (Eq. 50) or their
 /// quasi-modal form (Eq. 67) integrated with CVODE; time histories and a summary.
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "scole/io/json.hpp"
 #include "scole/sim/scenario.hpp"
@@ -14,6 +16,8 @@ struct SimulationJobResult {
   io::Json summary;         ///< summary.json (docs/results.md)
   std::string history_csv;  ///< history.csv
   std::string report;
+  /// Exported matrices: file name -> Matrix Market text (matrices-t<time>-<name>.mtx).
+  std::vector<std::pair<std::string, std::string>> matrices;
 };
 
 /// Throws InputError or NumericalError (the CVODE flag and the last good time).
