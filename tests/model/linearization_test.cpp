@@ -58,14 +58,14 @@ void AddMember(ModelSpec& m, const std::string& n, const std::string& a, const s
 void AddSuspension(ModelSpec& m, double height, ConnectionType support_type) {
   SuspensionSpec s;
   s.members = {"cable"};
-  s.support.point = "ceiling";
-  s.support.type = support_type;
-  s.support.free = support_type == ConnectionType::kPin ? FreeRotations{true, true, true}
-                                                        : FreeRotations{false, false, false};
-  s.joint.point = "B";
-  s.joint.body = "body";
-  s.joint.type = ConnectionType::kUniversal;
-  s.joint.free = {true, true, true};
+  // Whole-struct construction (assigning string literals to the members trips GCC 12's
+  // -Wrestrict false positive, PR 105651).
+  s.support = ConnectionSpec{std::string("ceiling"), std::string(), support_type,
+                             support_type == ConnectionType::kPin ? FreeRotations{true, true, true}
+                                                                  : FreeRotations{false, false, false},
+                             {}};
+  s.joint = ConnectionSpec{std::string("B"), std::string("body"), ConnectionType::kUniversal,
+                           FreeRotations{true, true, true}, {}};
   s.placement = JointPlacement::kLevel;
   s.joint_height = height;
   m.suspension = s;
