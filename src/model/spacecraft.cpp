@@ -63,6 +63,20 @@ MassProperties BodyMass(const ModelSpec& spec) {
   return mp;
 }
 
+// Mass properties from the 6x6 rigid-body mass about O, [m 1, -m [c x]; m [c x], I_O]
+// (RigidBodyMass): c = vee(M6(3:6, 0:3)) / m, I_c = I_O + m [c x]^2.
+MassProperties FromRigidMass(const Eigen::Matrix<double, 6, 6>& M6) {
+  MassProperties mp;
+  mp.mass = M6(0, 0);
+  if (mp.mass <= 0) return mp;
+  const Mat3 mc = M6.block<3, 3>(3, 0);
+  mp.center_of_mass = Vec3(mc(2, 1), mc(0, 2), mc(1, 0)) / mp.mass;
+  const Mat3 C = math::Cross(mp.center_of_mass);
+  mp.inertia_com = M6.block<3, 3>(3, 3) + mp.mass * C * C;
+  mp.inertia_com = 0.5 * (mp.inertia_com + mp.inertia_com.transpose()).eval();
+  return mp;
+}
+
 }  // namespace
 
 Mat Spacecraft::RigidField(const Vec3& p) const {
@@ -80,16 +94,7 @@ Mat Spacecraft::RigidField(const Vec3& p) const {
 
 MassProperties Spacecraft::Mass() const {
   const Mat E = RigidField(Vec3::Zero());
-  const Eigen::Matrix<double, 6, 6> M6 = E.transpose() * (M_full_ * E);
-  MassProperties mp;
-  mp.mass = M6(0, 0);
-  // M6(3:6, 0:3) = m [c x]  (RigidBodyMass), so c = vee(.) / m.
-  const Mat3 mc = M6.block<3, 3>(3, 0);
-  mp.center_of_mass = Vec3(mc(2, 1), mc(0, 2), mc(1, 0)) / mp.mass;
-  const Mat3 C = math::Cross(mp.center_of_mass);
-  mp.inertia_com = M6.block<3, 3>(3, 3) + mp.mass * C * C;
-  mp.inertia_com = 0.5 * (mp.inertia_com + mp.inertia_com.transpose()).eval();
-  return mp;
+  return FromRigidMass(E.transpose() * (M_full_ * E));
 }
 
 MassProperties Spacecraft::MassOfGroup(const std::string& group) const {
@@ -97,8 +102,7 @@ MassProperties Spacecraft::MassOfGroup(const std::string& group) const {
   int g = -1;
   for (std::size_t i = 0; i < groups_.size(); ++i)
     if (groups_[i] == group) g = static_cast<int>(i);
-  MassProperties mp;
-  if (g < 0) return mp;
+  if (g < 0) return MassProperties{};
   SpMat Mg(n_full_, n_full_);
   std::vector<Triplet> t;
   for (std::size_t e = 0; e < mesh_.elements.size(); ++e) {
@@ -127,14 +131,7 @@ MassProperties Spacecraft::MassOfGroup(const std::string& group) const {
   };
   for (int i = 0; i < mesh_.num_nodes(); ++i) put(6 * i, mesh_.nodes[i]);
   put(body_dof_, Vec3::Zero());
-  const Eigen::Matrix<double, 6, 6> M6 = E.transpose() * (Mg * E);
-  mp.mass = M6(0, 0);
-  if (mp.mass <= 0) return mp;
-  const Mat3 mc = M6.block<3, 3>(3, 0);
-  mp.center_of_mass = Vec3(mc(2, 1), mc(0, 2), mc(1, 0)) / mp.mass;
-  const Mat3 C = math::Cross(mp.center_of_mass);
-  mp.inertia_com = M6.block<3, 3>(3, 3) + mp.mass * C * C;
-  return mp;
+  return FromRigidMass(E.transpose() * (Mg * E));
 }
 
 Vec Spacecraft::EnergyShares(const Vec& x) const {

@@ -5,17 +5,15 @@
 #include <numbers>
 #include <sstream>
 
+#include "sim/format.hpp"
+
 #include "scole/model/modes.hpp"
 #include "scole/model/statics.hpp"
 
 namespace scole::sim {
 namespace {
 
-std::string Fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
+using detail::Fmt;
 
 double PercentDiff(double model, double paper) {
   return paper != 0 ? 100.0 * (model - paper) / paper : std::nan("");

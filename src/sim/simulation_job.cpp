@@ -6,6 +6,8 @@
 #include <memory>
 #include <sstream>
 
+#include "sim/format.hpp"
+
 #include "scole/dynamics/first_order.hpp"
 #include "scole/dynamics/nonlinear_free.hpp"
 #include "scole/maneuver/profile.hpp"
@@ -13,11 +15,7 @@
 namespace scole::sim {
 namespace {
 
-std::string Fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
+using detail::Fmt;
 
 // The zero-order motion: rotation theta(t) about axis e through point P (body frame).
 struct Reference {
