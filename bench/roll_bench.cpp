@@ -1,5 +1,5 @@
-// The 180-degree SCOLE roll of Sec. VIII (3.86 s maneuver + 2.14 s coast) with each set of
-// equations. Run: build/bench/scole_roll_bench (results in docs/performance.md).
+// The 180-degree SCOLE roll of Sec. VIII (the 3.857-s maneuver) with each set of equations,
+// CVODE Adams. Run: build/bench/scole_roll_bench (results in docs/performance.md).
 #include <benchmark/benchmark.h>
 
 #include "scole/sim/scenario.hpp"
@@ -14,6 +14,8 @@ scole::sim::Scenario Roll(scole::sim::SimulationConfig::Equations e, int modes, 
   s.simulation->modes = modes;
   s.simulation->rtol = rtol;
   s.simulation->atol = rtol * 1e-2;
+  s.simulation->method = "adams";
+  s.simulation->duration = 3.8575;  // the maneuver itself (Sec. VIII: "about 3.9 s")
   return s;
 }
 

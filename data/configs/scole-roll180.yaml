@@ -18,4 +18,4 @@ simulation:
   stiffening: conventional  # or consistent
   duration: 6.0             # s
   output_step: 0.01
-  solver: {method: bdf, rtol: 1.0e-8, atol: 1.0e-10}
+  solver: {method: adams, rtol: 1.0e-8, atol: 1.0e-10}

@@ -248,6 +248,68 @@ void PrescribedBase::Residual(const ReferenceMotion& ref, const Eigen::Ref<const
   r = r_.tail(n);
 }
 
+SingleAxisLinear::SingleAxisLinear(const LinearizedEquations& eq, const Vec3& axis, const Vec3& v)
+    : n_(eq.dof()), e_(axis), M_(eq.M()) {
+  auto motion = [&](double a, double b) {
+    ReferenceMotion r;
+    r.w = a * axis;
+    r.dw = b * axis;
+    r.V = a * v;
+    r.dV = b * v;
+    return r;
+  };
+  // Columns of G and K at one (a, b): residuals of unit velocities and displacements.
+  auto matrices = [&](double a, double b, Mat& G, Mat& K, Vec& f) {
+    const ReferenceMotion r = motion(a, b);
+    const Vec zero = Vec::Zero(n_);
+    Vec e = Vec::Zero(n_), res(n_);
+    G.resize(n_, n_);
+    K.resize(n_, n_);
+    for (int j = 0; j < n_; ++j) {
+      e[j] = 1;
+      eq.Residual(r, zero, e, zero, res);
+      G.col(j) = res;
+      eq.Residual(r, e, zero, zero, res);
+      K.col(j) = res;
+      e[j] = 0;
+    }
+    f.resize(n_);
+    eq.Forcing(r, f);
+  };
+  Mat G0, Gp, Gm, Gb, Kp, Km, Kb1;
+  Vec f0, fp, fm, fb1;
+  matrices(0, 0, G0, K0_, f0);
+  matrices(1, 0, Gp, Kp, fp);
+  matrices(-1, 0, Gm, Km, fm);
+  matrices(0, 1, Gb, Kb1, fb1);
+  Ga_ = 0.5 * (Gp - Gm);
+  Ka_ = 0.5 * (Kp - Km);
+  Kaa_ = 0.5 * (Kp + Km) - K0_;
+  Kb_ = Kb1 - K0_;
+  fa_ = 0.5 * (fp - fm);
+  faa_ = 0.5 * (fp + fm) - f0;
+  fb_ = fb1 - f0;
+}
+
+void SingleAxisLinear::Residual(const ReferenceMotion& ref, const Eigen::Ref<const Vec>& x,
+                                const Eigen::Ref<const Vec>& xd, const Eigen::Ref<const Vec>& xdd,
+                                Eigen::Ref<Vec> r) const {
+  const double a = ref.w.dot(e_), b = ref.dw.dot(e_);
+  r.noalias() = M_ * xdd;
+  r.noalias() += K0_ * x;
+  if (a != 0) {
+    r.noalias() += a * (Ga_ * xd);
+    r.noalias() += a * (Ka_ * x);
+    r.noalias() += (a * a) * (Kaa_ * x);
+  }
+  if (b != 0) r.noalias() += b * (Kb_ * x);
+}
+
+void SingleAxisLinear::Forcing(const ReferenceMotion& ref, Eigen::Ref<Vec> f) const {
+  const double a = ref.w.dot(e_), b = ref.dw.dot(e_);
+  f = a * fa_ + b * fb_ + (a * a) * faa_;
+}
+
 FirstOrderOde::FirstOrderOde(const LinearizedEquations& eq, ReferenceFn reference, bool include_disturbance,
                              ForceFn forces)
     : eq_(eq), reference_(std::move(reference)), disturbance_(include_disturbance),

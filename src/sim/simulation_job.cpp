@@ -98,6 +98,7 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
   const auto wall0 = std::chrono::steady_clock::now();
   integrate::IntegrationResult res;
   integrate::CvodeStats stats;
+  double setup = 0;  // building the equations (modes, projections), before integration
   int dof = 0;
   auto vib = [&](const Eigen::Ref<const Vec>& q, const Eigen::Ref<const Vec>& qd) {
     return 0.5 * q.dot(ii.K_A * q) + 0.5 * qd.dot(ii.M_A * qd);
@@ -116,6 +117,7 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
         L.moment = iin.S0.cross(r.dV) + iin.I0 * r.dw + r.w.cross(h0) + r.V.cross(p0);
       };
     dynamics::NonlinearFree sys(iin, opt);
+    setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     dof = 6 + iin.n;
     Vec q0 = Vec::Zero(iin.n);
     if (c.initial_mode_amplitude != 0) q0 = c.initial_mode_amplitude * dynamics::ClampedAppendageModes(iin, 1).col(0);
@@ -137,16 +139,20 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
     stats = cv.stats();
   } else {
     std::unique_ptr<dynamics::LinearizedEquations> eq;
+    std::unique_ptr<dynamics::QuasiModal> quasi;
     const dynamics::QuasiModal* qm = nullptr;
     if (c.equations == SimulationConfig::Equations::kFirstOrder) {
       eq = std::make_unique<dynamics::FirstOrderFree>(ii, stiff);
     } else {
-      auto p = std::make_unique<dynamics::QuasiModal>(ii, stiff, c.modes > 0 ? c.modes : 20);
-      qm = p.get();
-      eq = std::move(p);
+      quasi = std::make_unique<dynamics::QuasiModal>(ii, stiff, c.modes > 0 ? c.modes : 20);
+      qm = quasi.get();
+      // The maneuver is a rotation about a fixed body axis through a fixed point: the reduced
+      // matrices are affine in (rate, acceleration, rate^2), extracted once (first_order.hpp).
+      eq = std::make_unique<dynamics::SingleAxisLinear>(*quasi, ref.e, -ref.e.cross(ref.P));
     }
     dof = eq->dof();
     dynamics::FirstOrderOde ode(*eq, [&](double t, dynamics::ReferenceMotion& r) { ref.Motion(t, r); }, true);
+    setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     integrate::CvodeIntegrator cv(ode, co);
     const int N = eq->dof();
     row(0, 0, 0, 0);
@@ -177,6 +183,8 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
   js["rhs_evals"] = static_cast<int>(stats.rhs_evals);
   js["jacobian_evals"] = static_cast<int>(stats.jac_evals);
   js["wall_time_s"] = wall;
+  js["setup_time_s"] = setup;
+  js["integration_time_s"] = wall - setup;
   js["end_time"] = t_end;
   js["stiffening"] = c.consistent_stiffening ? "consistent" : "conventional";
   js["solver"]["method"] = c.method;

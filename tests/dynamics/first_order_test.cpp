@@ -259,3 +259,38 @@ TEST(QuasiModal, ConvergesToTheFullOrderAsModesAreAdded) {
 
 }  // namespace
 }  // namespace scole::dynamics
+
+namespace scole::dynamics {
+namespace {
+
+TEST(SingleAxisLinear, EqualsTheOperatorForAnyRollRateAndAcceleration) {
+  // The affine form is exact for single-axis maneuvers: compare residual and forcing with the
+  // quasi-modal operator at a rate and acceleration not used in the polarisation.
+  const model::Spacecraft sc = model::Spacecraft::Build(testing::FlexibleArms(3), {false, 0.0});
+  const InertiaIntegrals ii = ComputeInertiaIntegrals(sc);
+  for (Stiffening st : {Stiffening::kConventional, Stiffening::kConsistent}) {
+    QuasiModal qm(ii, st, 14);
+    const Vec3 e = Vec3(1, 0.3, -0.2).normalized(), P(0.2, -0.1, 0.3);
+    const Vec3 v = -e.cross(P);
+    SingleAxisLinear sa(qm, e, v);
+    ReferenceMotion r;
+    const double a = 0.73, b = -1.9;
+    r.w = a * e;
+    r.dw = b * e;
+    r.V = a * v;
+    r.dV = b * v;
+    const int n = qm.dof();
+    const Vec x = Vec::LinSpaced(n, -1, 1), xd = Vec::LinSpaced(n, 0.5, -0.3), xdd = Vec::LinSpaced(n, 0.1, 0.2);
+    Vec r1(n), r2(n), f1(n), f2(n);
+    qm.Residual(r, x, xd, xdd, r1);
+    sa.Residual(r, x, xd, xdd, r2);
+    qm.Forcing(r, f1);
+    sa.Forcing(r, f2);
+    // Round-off of the polarisation (differences of O(|K|) numbers).
+    EXPECT_LT((r1 - r2).norm(), 1e-10 * r1.norm());
+    EXPECT_LT((f1 - f2).norm(), 1e-10 * f1.norm());
+  }
+}
+
+}  // namespace
+}  // namespace scole::dynamics

@@ -72,6 +72,17 @@ TEST(NoAllocation, RightHandSides) {
   before = g_allocations.load();
   for (int i = 0; i < 10; ++i) qode.Rhs(0.1 * i, u, ud);
   EXPECT_EQ(g_allocations.load() - before, 0) << "allocations in the quasi-modal right-hand side";
+  SingleAxisLinear sa(qm, Vec3::UnitX(), Vec3(0, 0.1, 0));
+  FirstOrderOde sode(sa, [](double t, ReferenceMotion& r) {
+    r.w = Vec3(t, 0, 0);
+    r.dw = Vec3(1, 0, 0);
+    r.V = Vec3(0, 0.1 * t, 0);
+    r.dV = Vec3(0, 0.1, 0);
+  }, true);
+  sode.Rhs(0, u, ud);
+  before = g_allocations.load();
+  for (int i = 0; i < 10; ++i) sode.Rhs(0.1 * i, u, ud);
+  EXPECT_EQ(g_allocations.load() - before, 0) << "allocations in the single-axis right-hand side";
   // The counter does count: a heap vector is seen.
   const long probe = g_allocations.load();
   Vec v(1000);

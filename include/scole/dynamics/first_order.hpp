@@ -136,6 +136,28 @@ class PrescribedBase : public LinearizedEquations {
   mutable Vec x_, xd_, xdd_, r_;
 };
 
+/// A linearised system for a single-axis maneuver, w_0 = a(t) e, w_0' = b(t) e,
+/// V_0 = a(t) v, V_0' = b(t) v (rotation about a fixed body axis through a fixed point). Then
+///   G(t) = a G_a,  K(t) = K_0 + a K_a + b K_b + a^2 K_aa,  F*(t) = a f_a + b f_b + a^2 f_aa,
+/// exactly (the residual is at most quadratic in (w_0, V_0) and linear in the rates, with no
+/// cross terms a b): the matrices are extracted once by polarisation from `eq`, and the
+/// right-hand side costs a few dense n x n products (the quasi-modal roll: 2 us per call).
+class SingleAxisLinear : public LinearizedEquations {
+ public:
+  SingleAxisLinear(const LinearizedEquations& eq, const Vec3& axis, const Vec3& v);
+  int dof() const override { return n_; }
+  const Mat& M() const override { return M_; }
+  void Residual(const ReferenceMotion& ref, const Eigen::Ref<const Vec>& x, const Eigen::Ref<const Vec>& xd,
+                const Eigen::Ref<const Vec>& xdd, Eigen::Ref<Vec> r) const override;
+  void Forcing(const ReferenceMotion& ref, Eigen::Ref<Vec> f) const override;
+
+ private:
+  int n_;
+  Vec3 e_;
+  Mat M_, Ga_, K0_, Ka_, Kb_, Kaa_;
+  Vec fa_, fb_, faa_;
+};
+
 /// Eq. 50 as a first-order ODE for CVODE: y = [x | x'], x'' = M^{-1} (F* - G x' - K x).
 /// The reference motion and the forcing come from callbacks (allocation-free, called inside
 /// the right-hand side). F* defaults to [0 | 0 | Q_0] (the maneuver's disturbance).
