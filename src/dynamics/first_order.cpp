@@ -1,5 +1,7 @@
 #include "scole/dynamics/first_order.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include "scole/fe/modal.hpp"
 #include "scole/math/skew.hpp"
 
@@ -19,8 +21,15 @@ std::array<double, 12> StiffeningCoefficients(const ReferenceMotion& ref) {
   return c;
 }
 
-FirstOrderFree::FirstOrderFree(const InertiaIntegrals& ii, Stiffening stiffening)
+FirstOrderFree::FirstOrderFree(const InertiaIntegrals& ii, Stiffening stiffening, double damping_ratio)
     : I_(ii), stiffening_(stiffening), n_(ii.n) {
+  if (damping_ratio > 0 && n_ > 0) {
+    // C = M_A X diag(2 zeta w) X^T M_A over all clamped modes (X^T M_A X = 1).
+    const Mat MA = Mat(I_.M_A);
+    Eigen::GeneralizedSelfAdjointEigenSolver<Mat> es(Mat(I_.K_A), MA);
+    const Mat MX = MA * es.eigenvectors();
+    C_ = MX * (2 * damping_ratio * es.eigenvalues().cwiseMax(0.0).cwiseSqrt()).asDiagonal() * MX.transpose();
+  }
   const int N = dof();
   M_ = Mat::Zero(N, N);
   M_.block<3, 3>(0, 0) = I_.m * Mat3::Identity();
@@ -98,6 +107,7 @@ void FirstOrderFree::Residual(const ReferenceMotion& ref, const Eigen::Ref<const
   rq.noalias() += I_.Phi_tilde.transpose() * dwd;
   rq.noalias() += I_.M_A * qdd;
   rq.noalias() += I_.K_A * q;
+  if (C_.size()) rq.noalias() += C_ * qd;
   for (int i = 0; i < 3; ++i) {
     tq_.noalias() = I_.W[i] * q;
     rq -= dw0[i] * tq_;
@@ -189,8 +199,8 @@ FirstOrderFree::Matrices FirstOrderFree::Assemble(const ReferenceMotion& ref) co
 
 namespace scole::dynamics {
 
-QuasiModal::QuasiModal(const InertiaIntegrals& ii, Stiffening stiffening, int modes) {
-  const FirstOrderFree full(ii, stiffening);
+QuasiModal::QuasiModal(const InertiaIntegrals& ii, Stiffening stiffening, int modes, double damping_ratio) {
+  const FirstOrderFree full(ii, stiffening, damping_ratio);
   const int N = full.dof();
   nm_ = std::min(modes, N);
   // Pre-maneuver modes (Eq. 64): K_0 = diag(0, 0, K_A), M of Eq. 51c.
@@ -205,6 +215,8 @@ QuasiModal::QuasiModal(const InertiaIntegrals& ii, Stiffening stiffening, int mo
   I_ = Mat::Identity(nm_, nm_);
   projected_ = Project(ii, X_.bottomRows(ii.n));
   op_ = std::make_unique<FirstOrderFree>(projected_, stiffening);
+  if (full.damping().size())
+    op_->SetDamping(X_.bottomRows(ii.n).transpose() * full.damping() * X_.bottomRows(ii.n));
   xp_.resize(6 + nm_);
   xpd_.resize(6 + nm_);
   xpdd_.resize(6 + nm_);

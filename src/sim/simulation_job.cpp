@@ -142,9 +142,9 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
     std::unique_ptr<dynamics::QuasiModal> quasi;
     const dynamics::QuasiModal* qm = nullptr;
     if (c.equations == SimulationConfig::Equations::kFirstOrder) {
-      eq = std::make_unique<dynamics::FirstOrderFree>(ii, stiff);
+      eq = std::make_unique<dynamics::FirstOrderFree>(ii, stiff, c.damping_ratio);
     } else {
-      quasi = std::make_unique<dynamics::QuasiModal>(ii, stiff, c.modes > 0 ? c.modes : 20);
+      quasi = std::make_unique<dynamics::QuasiModal>(ii, stiff, c.modes > 0 ? c.modes : 20, c.damping_ratio);
       qm = quasi.get();
       // The maneuver is a rotation about a fixed body axis through a fixed point: the reduced
       // matrices are affine in (rate, acceleration, rate^2), extracted once (first_order.hpp).

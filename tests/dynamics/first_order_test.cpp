@@ -10,6 +10,7 @@
 
 #include "scole/dynamics/first_order.hpp"
 #include "scole/dynamics/nonlinear_free.hpp"
+#include "scole/fe/modal.hpp"
 #include "scole/math/skew.hpp"
 #include "test_models.hpp"
 
@@ -290,6 +291,31 @@ TEST(SingleAxisLinear, EqualsTheOperatorForAnyRollRateAndAcceleration) {
     EXPECT_LT((r1 - r2).norm(), 1e-10 * r1.norm());
     EXPECT_LT((f1 - f2).norm(), 1e-10 * f1.norm());
   }
+}
+
+}  // namespace
+}  // namespace scole::dynamics
+
+namespace scole::dynamics {
+namespace {
+
+TEST(FirstOrder, ModalDampingActsOnTheClampedModes) {
+  // With damping ratio zeta, the q-q block of the velocity matrix at rest is C, and the clamped
+  // modes X (X^T M_A X = 1) see X^T C X = diag(2 zeta w): each mode decays at its own ratio.
+  const model::Spacecraft sc = model::Spacecraft::Build(testing::FlexibleArms(3), {false, 0.0});
+  const InertiaIntegrals ii = ComputeInertiaIntegrals(sc);
+  const double zeta = 0.02;
+  FirstOrderFree eq(ii, Stiffening::kConventional, zeta);
+  const Mat G = eq.Assemble(ReferenceMotion{}).G;
+  const Mat X = ClampedAppendageModes(ii, 6);
+  const Mat D = X.transpose() * G.bottomRightCorner(ii.n, ii.n) * X;
+  const fe::ModalResult modes = fe::LowestModes(ii.K_A, ii.M_A, 6, -1e-6);
+  for (int k = 0; k < 6; ++k) {
+    const double w = std::sqrt(modes.eigenvalues[k]);
+    // Round-off relative to the largest damping coefficient in C (highest mode).
+    EXPECT_NEAR(D(k, k), 2 * zeta * w, 1e-9 * G.norm()) << "mode " << k;
+  }
+  EXPECT_LT((D - Mat(D.diagonal().asDiagonal())).norm(), 1e-9 * G.norm());
 }
 
 }  // namespace

@@ -45,7 +45,9 @@ enum class Stiffening {
 
 class FirstOrderFree : public LinearizedEquations {
  public:
-  FirstOrderFree(const InertiaIntegrals& ii, Stiffening stiffening);
+  /// @param damping_ratio modal damping of the clamped appendage modes (0: none, the paper's
+  ///        choice), added to the q-q block of G as M_A X diag(2 zeta w) X^T M_A.
+  FirstOrderFree(const InertiaIntegrals& ii, Stiffening stiffening, double damping_ratio = 0);
 
   int dof() const override { return 6 + n_; }
   int n() const { return n_; }
@@ -69,6 +71,10 @@ class FirstOrderFree : public LinearizedEquations {
   Matrices Assemble(const ReferenceMotion& ref) const;
 
   const InertiaIntegrals& integrals() const { return I_; }
+  /// The appendage damping matrix (n x n; empty when undamped), and a way to set it (the
+  /// quasi-modal form projects the full one: X^T C X).
+  const Mat& damping() const { return C_; }
+  void SetDamping(Mat C) { C_ = std::move(C); }
 
  private:
   void ConsistentStiffness(const ReferenceMotion& ref, SpMat& K) const;
@@ -76,6 +82,7 @@ class FirstOrderFree : public LinearizedEquations {
   Stiffening stiffening_;
   int n_;
   Mat M_;
+  Mat C_;  // appendage damping (n x n) or empty
   // Consistent stiffening: K_G of the static member forces for unit inertial loads,
   // basis [a_O (3) | w-dot (3) | w_k w_l, k <= l (6)].
   std::array<SpMat, 12> KG_basis_;
@@ -98,7 +105,7 @@ namespace scole::dynamics {
 /// the full order on Galerkin-projected inertia integrals, so its cost grows with n, not N.
 class QuasiModal : public LinearizedEquations {
  public:
-  QuasiModal(const InertiaIntegrals& ii, Stiffening stiffening, int modes);
+  QuasiModal(const InertiaIntegrals& ii, Stiffening stiffening, int modes, double damping_ratio = 0);
   int dof() const override { return nm_; }
   const Mat& M() const override { return I_; }
   void Residual(const ReferenceMotion& ref, const Eigen::Ref<const Vec>& u, const Eigen::Ref<const Vec>& ud,
