@@ -1,6 +1,7 @@
 #include "scole/maneuver/profile.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -103,6 +104,51 @@ AxisState Cycloid::At(double t) const {
   s.angle = angle_ * (t / T_ - std::sin(a * t) / (2 * std::numbers::pi));
   s.rate = angle_ / T_ * (1 - std::cos(a * t));
   s.accel = angle_ / T_ * a * std::sin(a * t);
+  s.moment = I_ * s.accel;
+  return s;
+}
+
+TableProfile::TableProfile(double inertia, std::vector<double> t, std::vector<double> theta)
+    : I_(inertia), t_(std::move(t)), y_(std::move(theta)) {
+  const int n = static_cast<int>(t_.size());
+  if (n < 2 || y_.size() != t_.size())
+    throw InputError({}, "maneuver.table", "a table needs at least two rows of [time, angle]");
+  for (int i = 1; i < n; ++i)
+    if (!(t_[i] > t_[i - 1]))
+      throw InputError({}, "maneuver.table", "times must increase strictly", std::to_string(t_[i]));
+  // Clamped spline (zero end slopes): tridiagonal system for the second derivatives.
+  std::vector<double> a(n), b(n), c(n), d(n);
+  for (int i = 0; i < n; ++i) {
+    const double hl = i > 0 ? t_[i] - t_[i - 1] : 0, hr = i + 1 < n ? t_[i + 1] - t_[i] : 0;
+    a[i] = hl / 6;
+    b[i] = (hl + hr) / 3;
+    c[i] = hr / 6;
+    const double sl = i > 0 ? (y_[i] - y_[i - 1]) / hl : 0, sr = i + 1 < n ? (y_[i + 1] - y_[i]) / hr : 0;
+    d[i] = sr - sl;
+  }
+  for (int i = 1; i < n; ++i) {  // Thomas algorithm
+    const double w = a[i] / b[i - 1];
+    b[i] -= w * c[i - 1];
+    d[i] -= w * d[i - 1];
+  }
+  m2_.assign(n, 0);
+  m2_[n - 1] = d[n - 1] / b[n - 1];
+  for (int i = n - 2; i >= 0; --i) m2_[i] = (d[i] - c[i] * m2_[i + 1]) / b[i];
+}
+
+AxisState TableProfile::At(double t) const {
+  AxisState s;
+  if (t >= t_.back()) {
+    s.angle = y_.back();
+    return s;
+  }
+  t = std::max(t, t_.front());
+  const auto it = std::upper_bound(t_.begin(), t_.end(), t);
+  const int i = std::max(0, static_cast<int>(it - t_.begin()) - 1);
+  const double h = t_[i + 1] - t_[i], A = (t_[i + 1] - t) / h, B = (t - t_[i]) / h;
+  s.angle = A * y_[i] + B * y_[i + 1] + ((A * A * A - A) * m2_[i] + (B * B * B - B) * m2_[i + 1]) * h * h / 6;
+  s.rate = (y_[i + 1] - y_[i]) / h - (3 * A * A - 1) / 6 * h * m2_[i] + (3 * B * B - 1) / 6 * h * m2_[i + 1];
+  s.accel = A * m2_[i] + B * m2_[i + 1];
   s.moment = I_ * s.accel;
   return s;
 }

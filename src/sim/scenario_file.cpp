@@ -166,11 +166,13 @@ Scenario LoadScenario(const std::string& path) {
   }
   if (root.Has("maneuver")) {
     const YamlReader r = root["maneuver"];
-    r.ExpectMap({"type", "axis", "angle_deg", "max_moment", "actuator_rate", "duration", "about"});
+    r.ExpectMap({"type", "axis", "angle_deg", "max_moment", "actuator_rate", "duration", "about", "table"});
     ManeuverConfig& m = s.maneuver;
-    const std::string t = r["type"].AsChoice({"none", "bang_bang", "cycloid"});
-    m.type = t == "none" ? ManeuverConfig::Type::kNone
-             : t == "bang_bang" ? ManeuverConfig::Type::kBangBang : ManeuverConfig::Type::kCycloid;
+    const std::string t = r["type"].AsChoice({"none", "bang_bang", "cycloid", "table"});
+    m.type = t == "none"        ? ManeuverConfig::Type::kNone
+             : t == "bang_bang" ? ManeuverConfig::Type::kBangBang
+             : t == "cycloid"   ? ManeuverConfig::Type::kCycloid
+                                : ManeuverConfig::Type::kTable;
     if (m.type != ManeuverConfig::Type::kNone) {
       const YamlReader ax = r["axis"];
       if (ax.node().IsScalar()) {
@@ -181,9 +183,29 @@ Scenario LoadScenario(const std::string& path) {
         if (m.axis.norm() == 0) ax.Fail("zero axis", "", "a non-zero vector or x, y, z");
         m.axis.normalize();
       }
-      m.angle = r["angle_deg"].AsDouble() * 3.14159265358979323846 / 180;
-      if (m.angle == 0) r["angle_deg"].Fail("zero angle", "0", "a non-zero angle");
-      if (m.type == ManeuverConfig::Type::kBangBang) {
+      constexpr double kDeg = 3.14159265358979323846 / 180;
+      if (m.type == ManeuverConfig::Type::kTable) {
+        // Rows [time s, angle deg], times strictly increasing.
+        const YamlReader tab = r["table"];
+        tab.ExpectSequence();
+        if (tab.size() < 2) tab.Fail("a table needs at least two rows", std::to_string(tab.size()), "rows [time, angle_deg]");
+        for (std::size_t i = 0; i < tab.size(); ++i) {
+          const YamlReader row = tab.At(i);
+          row.ExpectSequence();
+          if (row.size() != 2) row.Fail("a row is [time, angle_deg]", std::to_string(row.size()) + " numbers", "2 numbers");
+          const double ti = row.At(0).Positive(true);
+          if (!m.table_time.empty() && ti <= m.table_time.back())
+            row.At(0).Fail("times must increase strictly", std::to_string(ti), "a time after " + std::to_string(m.table_time.back()));
+          m.table_time.push_back(ti);
+          m.table_angle.push_back(row.At(1).AsDouble() * kDeg);
+        }
+        m.angle = m.table_angle.back() - m.table_angle.front();
+      } else {
+        m.angle = r["angle_deg"].AsDouble() * kDeg;
+        if (m.angle == 0) r["angle_deg"].Fail("zero angle", "0", "a non-zero angle");
+      }
+      if (m.type == ManeuverConfig::Type::kTable) {
+      } else if (m.type == ManeuverConfig::Type::kBangBang) {
         m.max_moment = r["max_moment"].Positive();
         if (r.Has("actuator_rate")) m.actuator_rate = r["actuator_rate"].Positive(true);
       } else {

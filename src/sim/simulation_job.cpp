@@ -61,6 +61,8 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
     ref.profile = std::make_unique<maneuver::BangBang>(I_axis, m.angle, m.max_moment, m.actuator_rate);
   else if (m.type == ManeuverConfig::Type::kCycloid)
     ref.profile = std::make_unique<maneuver::Cycloid>(I_axis, m.angle, m.duration);
+  else if (m.type == ManeuverConfig::Type::kTable)
+    ref.profile = std::make_unique<maneuver::TableProfile>(I_axis, m.table_time, m.table_angle);
   const double t_man = ref.profile ? ref.profile->final_time() : 0.0;
   const double t_end = c.duration > 0 ? c.duration : t_man + 2.0;
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "scole/core/error.hpp"
 #include "scole/maneuver/profile.hpp"
 
 namespace scole::maneuver {
@@ -86,6 +87,27 @@ TEST(Cycloid, RestToRest) {
   EXPECT_NEAR(c.At(4.0).angle, 2.0, 1e-15);
   EXPECT_NEAR(c.At(2.0).rate, 1.0, 1e-14);  // peak 2 angle / T
   EXPECT_NEAR(c.At(1.0).moment, 5.0 * c.At(1.0).accel, 1e-14);
+}
+
+TEST(TableProfile, ReproducesACubicWithZeroEndSlopes) {
+  // theta = 3 t^2 - 2 t^3 on [0, 1] has zero end slopes and is a cubic: the clamped spline
+  // reproduces it exactly (round-off), with rate 6 t - 6 t^2 and acceleration 6 - 12 t.
+  std::vector<double> t, y;
+  for (int i = 0; i <= 7; ++i) {
+    const double x = i / 7.0;
+    t.push_back(x);
+    y.push_back(3 * x * x - 2 * x * x * x);
+  }
+  const TableProfile p(2.0, t, y);
+  for (double x : {0.05, 0.31, 0.5, 0.77, 0.99}) {
+    const AxisState s = p.At(x);
+    EXPECT_NEAR(s.angle, 3 * x * x - 2 * x * x * x, 1e-13);
+    EXPECT_NEAR(s.rate, 6 * x - 6 * x * x, 1e-12);
+    EXPECT_NEAR(s.accel, 6 - 12 * x, 1e-11);
+    EXPECT_NEAR(s.moment, 2.0 * s.accel, 1e-12);
+  }
+  EXPECT_EQ(p.At(2.0).angle, 1.0);
+  EXPECT_THROW(TableProfile(1.0, {0.0, 0.0}, {0.0, 1.0}), InputError);
 }
 
 }  // namespace

@@ -51,4 +51,19 @@ class Cycloid : public RotationProfile {
   double I_, angle_, T_;
 };
 
+/// A prescribed rotation from a table of (t, theta), t strictly increasing, interpolated by a
+/// clamped cubic spline (rate zero at both ends, so rest-to-rest tables start and stop
+/// smoothly); theta'' is piecewise linear. Held at the last value after the table. The moment
+/// is I theta''.
+class TableProfile : public RotationProfile {
+ public:
+  TableProfile(double inertia, std::vector<double> t, std::vector<double> theta);
+  AxisState At(double t) const override;
+  double final_time() const override { return t_.back(); }
+
+ private:
+  double I_;
+  std::vector<double> t_, y_, m2_;  // knots, values, second derivatives
+};
+
 }  // namespace scole::maneuver

@@ -30,12 +30,13 @@ struct ModesConfig {
 /// The maneuver (zero-order motion, Sec. VI/VIII): a rest-to-rest rotation about a body axis
 /// through a point.
 struct ManeuverConfig {
-  enum class Type { kNone, kBangBang, kCycloid } type = Type::kNone;
+  enum class Type { kNone, kBangBang, kCycloid, kTable } type = Type::kNone;
   Vec3 axis = Vec3::UnitX();  ///< body axis (unit)
   double angle = 0;           ///< [rad]
   double max_moment = 0;      ///< bang-bang [force length]
   double actuator_rate = 10;  ///< lambda of dM/dt = lambda (M_cmd - M) [1/s]; 0: ideal
   double duration = 0;        ///< cycloid [s]
+  std::vector<double> table_time, table_angle;  ///< table: knots [s], angles [rad]
   std::string about = "center_of_mass";  ///< rotation point: center_of_mass or a point name
 };
 
