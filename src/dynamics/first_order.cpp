@@ -317,6 +317,12 @@ void SingleAxisLinear::Residual(const ReferenceMotion& ref, const Eigen::Ref<con
   if (b != 0) r.noalias() += b * (Kb_ * x);
 }
 
+void SingleAxisLinear::Matrices(const ReferenceMotion& ref, Mat& G, Mat& K) const {
+  const double a = ref.w.dot(e_), b = ref.dw.dot(e_);
+  G = a * Ga_;
+  K = K0_ + a * Ka_ + b * Kb_ + (a * a) * Kaa_;
+}
+
 void SingleAxisLinear::Forcing(const ReferenceMotion& ref, Eigen::Ref<Vec> f) const {
   const double a = ref.w.dot(e_), b = ref.dw.dot(e_);
   f = a * fa_ + b * fb_ + (a * a) * faa_;
@@ -329,6 +335,19 @@ FirstOrderOde::FirstOrderOde(const LinearizedEquations& eq, ReferenceFn referenc
   zero_ = Vec::Zero(eq.dof());
   r_.resize(eq.dof());
   f_.resize(eq.dof());
+  single_axis_ = dynamic_cast<const SingleAxisLinear*>(&eq);
+}
+
+bool FirstOrderOde::Jacobian(double t, const Eigen::Ref<const Vec>&, Eigen::Ref<Mat> J) {
+  const int N = eq_.dof();
+  ReferenceMotion ref;
+  reference_(t, ref);
+  single_axis_->Matrices(ref, G_, K_);
+  J.setZero();
+  J.topRightCorner(N, N).setIdentity();
+  J.bottomLeftCorner(N, N) = -Mllt_.solve(K_);
+  J.bottomRightCorner(N, N) = -Mllt_.solve(G_);
+  return true;
 }
 
 bool FirstOrderOde::Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> ydot) {

@@ -45,6 +45,12 @@ struct CvodeIntegrator::Impl {
       if (!std::isfinite(dm[i])) return 1;
     return 0;
   }
+  static int Jac(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vector, N_Vector) {
+    auto* self = static_cast<Impl*>(user);
+    const Eigen::Map<const Vec> ym(N_VGetArrayPointer(y), self->n);
+    Eigen::Map<Mat> Jm(SUNDenseMatrix_Data(J), self->n, self->n);  // column-major, as Eigen
+    return self->system.Jacobian(t, ym, Jm) ? 0 : 1;
+  }
   static void ErrHandler(int, const char*, const char*, char* msg, void* user) {
     static_cast<Impl*>(user)->last_message = msg;
   }
@@ -68,6 +74,7 @@ struct CvodeIntegrator::Impl {
       A = SUNDenseMatrix(n, n, ctx);
       LS = SUNLinSol_Dense(y, A, ctx);
       Check(CVodeSetLinearSolver(mem, LS, A), "CVodeSetLinearSolver");
+      if (s.HasJacobian()) Check(CVodeSetJacFn(mem, &Jac), "CVodeSetJacFn");
     } else {
       NLS = SUNNonlinSol_FixedPoint(y, 0, ctx);
       Check(CVodeSetNonlinearSolver(mem, NLS), "CVodeSetNonlinearSolver");

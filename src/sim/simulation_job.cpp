@@ -143,8 +143,11 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
     std::unique_ptr<dynamics::LinearizedEquations> eq;
     std::unique_ptr<dynamics::QuasiModal> quasi;
     const dynamics::QuasiModal* qm = nullptr;
+    std::unique_ptr<dynamics::FirstOrderFree> full;
     if (c.equations == SimulationConfig::Equations::kFirstOrder) {
-      eq = std::make_unique<dynamics::FirstOrderFree>(ii, stiff, c.damping_ratio);
+      // Single-axis affine form too: its exact Jacobian lets BDF reuse one LU for many steps.
+      full = std::make_unique<dynamics::FirstOrderFree>(ii, stiff, c.damping_ratio);
+      eq = std::make_unique<dynamics::SingleAxisLinear>(*full, ref.e, -ref.e.cross(ref.P));
     } else {
       quasi = std::make_unique<dynamics::QuasiModal>(ii, stiff, c.modes > 0 ? c.modes : 20, c.damping_ratio);
       qm = quasi.get();

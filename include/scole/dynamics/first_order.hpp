@@ -157,6 +157,8 @@ class SingleAxisLinear : public LinearizedEquations {
   void Residual(const ReferenceMotion& ref, const Eigen::Ref<const Vec>& x, const Eigen::Ref<const Vec>& xd,
                 const Eigen::Ref<const Vec>& xdd, Eigen::Ref<Vec> r) const override;
   void Forcing(const ReferenceMotion& ref, Eigen::Ref<Vec> f) const override;
+  /// G and K at one instant (dense), for a Jacobian.
+  void Matrices(const ReferenceMotion& ref, Mat& G, Mat& K) const;
 
  private:
   int n_;
@@ -178,6 +180,9 @@ class FirstOrderOde : public integrate::OdeSystem {
                 ForceFn forces = {});
   int size() const override { return 2 * eq_.dof(); }
   bool Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> ydot) override;
+  /// With a SingleAxisLinear system the exact Jacobian [[0, 1], [-M^-1 K, -M^-1 G]] is cheap.
+  bool HasJacobian() const override { return single_axis_ != nullptr; }
+  bool Jacobian(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Mat> J) override;
 
  private:
   const LinearizedEquations& eq_;
@@ -186,6 +191,8 @@ class FirstOrderOde : public integrate::OdeSystem {
   ForceFn forces_;
   Eigen::LLT<Mat> Mllt_;
   Vec zero_, r_, f_;
+  const SingleAxisLinear* single_axis_ = nullptr;
+  Mat G_, K_;
 };
 
 }  // namespace scole::dynamics

@@ -18,6 +18,10 @@ class OdeSystem {
   virtual ~OdeSystem() = default;
   virtual int size() const = 0;
   virtual bool Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> ydot) = 0;
+  /// Optional dense Jacobian df/dy (BDF only). Systems that have one return true from
+  /// HasJacobian(); CVODE then uses it instead of difference quotients.
+  virtual bool HasJacobian() const { return false; }
+  virtual bool Jacobian(double /*t*/, const Eigen::Ref<const Vec>& /*y*/, Eigen::Ref<Mat> /*J*/) { return false; }
 };
 
 enum class Method { kBdf, kAdams };
