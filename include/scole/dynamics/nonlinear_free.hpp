@@ -9,11 +9,14 @@
 /// State y = [R (3, inertial) | quaternion (4: w x y z, body -> inertial) | q (n) |
 ///            V (3, body-frame velocity of O) | omega (3, body) | q' (n)].
 #include <functional>
+#include <memory>
 
 #include "scole/dynamics/inertia_integrals.hpp"
 #include "scole/integrate/cvode_integrator.hpp"
 
 namespace scole::dynamics {
+
+class FlexibleBody;
 
 /// External loads at time t, body frame: force at O, moment about O, generalized forces on q.
 struct Loads {
@@ -32,6 +35,7 @@ struct NonlinearFreeOptions {
 class NonlinearFree : public integrate::OdeSystem {
  public:
   NonlinearFree(const InertiaIntegrals& ii, NonlinearFreeOptions options);
+  ~NonlinearFree() override;
 
   int size() const override { return 2 * (6 + n_) + 1; }
   int n() const { return n_; }
@@ -54,20 +58,15 @@ class NonlinearFree : public integrate::OdeSystem {
   double VibrationEnergy(const Vec& y) const;
 
  private:
-  void Configure(const Eigen::Ref<const Vec>& y) const;  // fills the q-dependent workspace
   const InertiaIntegrals& I_;
   NonlinearFreeOptions opt_;
   int n_;
   Mat Minv_;            // M_A^{-1}, dense
   Mat Minv_PhiB_T_;     // M_A^{-1} Phi_bar^T (n x 3)
   Mat C_damp_;          // appendage damping matrix (n x n) or empty
-  // Workspace (mutable: filled by Configure, read by the public const functions).
-  mutable std::array<Vec, 9> Mq_;
-  mutable Vec Wqd_[3];
-  mutable Mat B_;       // 6 x n: [Phi_bar; Phi_tilde + Psi(q)]
+  // Workspace (mutable: filled by the public const functions too).
+  mutable std::unique_ptr<FlexibleBody> body_;
   mutable Mat X_;       // n x 6: M_A^{-1} B^T
-  mutable Vec3 S_;
-  mutable Mat3 Iq_, J_;
   mutable Vec fq_, tmp_;
   Loads loads_;
 };
