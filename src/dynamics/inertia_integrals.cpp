@@ -1,7 +1,6 @@
 #include "scole/dynamics/inertia_integrals.hpp"
 
 #include <Eigen/SparseCholesky>
-#include <cassert>
 
 #include "scole/fe/assembly.hpp"
 #include "scole/fe/modal.hpp"
@@ -23,7 +22,6 @@ constexpr int Eps(int i, int k, int l) {
 }  // namespace
 
 InertiaIntegrals ComputeInertiaIntegrals(const model::Spacecraft& sc) {
-  assert(!sc.suspended());
   const fe::Mesh& mesh = sc.mesh();
   const int nf = sc.num_full();
   const Vec3 pivot = sc.pivot();

@@ -35,7 +35,8 @@ struct InertiaIntegrals {
   std::array<SpMat, 12> KG_basis;
 };
 
-/// Builds the integrals of a free (unsuspended) Spacecraft about its frame origin O.
+/// Builds the integrals of the body and appendage about the hybrid pivot: O for a free
+/// Spacecraft, the joint B for a suspended one (the cable is left out: Eqs. 27, 33).
 InertiaIntegrals ComputeInertiaIntegrals(const model::Spacecraft& sc);
 
 /// The lowest `count` modes of the appendage clamped to the body, K_A x = w^2 M_A x, as
