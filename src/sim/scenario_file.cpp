@@ -84,8 +84,8 @@ Scenario LoadScenario(const std::string& path) {
   }
 
   const YamlReader env = root["environment"];
-  env.ExpectMap({"type", "gravity"});
-  const std::string type = env["type"].AsChoice({"space", "laboratory"});
+  env.ExpectMap({"type", "gravity", "altitude", "eccentricity", "attitude"});
+  const std::string type = env["type"].AsChoice({"space", "orbit", "laboratory"});
   s.environment.type = type == "space" ? EnvironmentType::kSpace
                        : type == "orbit" ? EnvironmentType::kOrbit
                                          : EnvironmentType::kLaboratory;
@@ -105,6 +105,16 @@ Scenario LoadScenario(const std::string& path) {
   } else if (env.Has("gravity")) {
     env["gravity"].Fail("gravity is only used in the laboratory environment", "", "remove the key");
   }
+  if (s.environment.type == EnvironmentType::kOrbit) {
+    s.environment.altitude = env["altitude"].Positive();
+    if (env.Has("eccentricity")) s.environment.eccentricity = env["eccentricity"].Positive(true);
+    if (s.environment.eccentricity >= 1)
+      env["eccentricity"].Fail("not a closed orbit", std::to_string(s.environment.eccentricity), "0 <= e < 1");
+    if (env.Has("attitude")) s.environment.attitude = env["attitude"].AsChoice({"lvlh", "inertial"});
+  } else {
+    for (const char* k : {"altitude", "eccentricity", "attitude"})
+      if (env.Has(k)) env[k].Fail("only used in the orbit environment", "", "remove the key, or type: orbit");
+  }
 
   if (root.Has("modes")) {
     const YamlReader m = root["modes"];
@@ -119,7 +129,7 @@ Scenario LoadScenario(const std::string& path) {
   if (root.Has("simulation")) {
     const YamlReader r = root["simulation"];
     r.ExpectMap({"equations", "modes", "stiffening", "duration", "output_step", "damping_ratio",
-                 "solver", "initial", "export_matrices_at"});
+                 "solver", "initial", "export_matrices_at", "cable_modes"});
     SimulationConfig c;
     if (r.Has("equations")) {
       const std::string e = r["equations"].AsChoice({"nonlinear", "first_order", "quasi_modal"});
@@ -129,6 +139,11 @@ Scenario LoadScenario(const std::string& path) {
     }
     c.modes = r.Get("modes", c.modes);
     if (c.modes < 0 || c.modes > 2000) r["modes"].Fail("out of range", std::to_string(c.modes), "0 to 2000");
+    c.cable_modes = r.Get("cable_modes", c.cable_modes);
+    if (c.cable_modes < 0 || c.cable_modes > 500)
+      r["cable_modes"].Fail("out of range", std::to_string(c.cable_modes), "0 (every FE DOF) to 500");
+    if (r.Has("cable_modes") && s.environment.type != EnvironmentType::kLaboratory)
+      r["cable_modes"].Fail("only used in the laboratory environment", "", "remove the key");
     if (r.Has("stiffening"))
       c.consistent_stiffening = r["stiffening"].AsChoice({"consistent", "conventional"}) == "consistent";
     if (r.Has("duration")) c.duration = r["duration"].Positive();
@@ -159,9 +174,13 @@ Scenario LoadScenario(const std::string& path) {
         if (c.export_times.size() > 100) ex.Fail("too many export times", std::to_string(ex.size()), "at most 100");
       }
     }
-    if (s.environment.type != EnvironmentType::kSpace)
-      r.Fail("simulations run in free space for now (the laboratory and orbit arrive next)",
-             ToString(s.environment.type), "environment.type: space");
+    if (s.environment.type != EnvironmentType::kSpace && c.equations != SimulationConfig::Equations::kNonlinear)
+      (r.Has("equations") ? r["equations"] : r).Fail(std::string("the first-order equations run in free space for now (in ") +
+                              ToString(s.environment.type) + ", the nonlinear ones do)",
+                          ToString(c.equations), "equations: nonlinear, or environment.type: space");
+    if (s.environment.type != EnvironmentType::kSpace && !c.export_times.empty())
+      r["export_matrices_at"].Fail("the matrices of Eq. 50 are exported in free space only for now",
+                                   "", "remove the key, or environment.type: space");
     s.simulation = c;
   }
   if (root.Has("maneuver")) {
@@ -212,6 +231,10 @@ Scenario LoadScenario(const std::string& path) {
         m.duration = r["duration"].Positive();
       }
       m.about = r.Get("about", std::string("center_of_mass"));
+      if (s.environment.type == EnvironmentType::kLaboratory &&
+          (!s.model.suspension || m.about != s.model.suspension->joint.point))
+        (r.Has("about") ? r["about"] : r).Fail("in the laboratory the maneuver turns the article about the joint",
+                                               m.about, s.model.suspension ? s.model.suspension->joint.point : "the joint");
       if (m.about != "center_of_mass" && !s.model.FindPoint(m.about))
         r["about"].Fail("unknown point", m.about, "center_of_mass or a name under the model's 'points'");
     }

@@ -1,6 +1,7 @@
 #include "scole/sim/simulation_job.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -10,6 +11,8 @@
 
 #include "scole/dynamics/first_order.hpp"
 #include "scole/dynamics/nonlinear_free.hpp"
+#include "scole/dynamics/nonlinear_lab.hpp"
+#include "scole/model/statics.hpp"
 #include "scole/maneuver/profile.hpp"
 
 namespace scole::sim {
@@ -48,14 +51,17 @@ std::string MatrixMarket(const Mat& A, const std::string& comment) {
 
 SimulationJobResult RunSimulationJob(const Scenario& s) {
   const SimulationConfig& c = *s.simulation;
-  const model::Spacecraft sc = model::Spacecraft::Build(s.model, {false, 0.0});
-  const dynamics::InertiaIntegrals ii = dynamics::ComputeInertiaIntegrals(sc);
+  const bool lab = s.environment.type == EnvironmentType::kLaboratory;
+  const bool orbit = s.environment.type == EnvironmentType::kOrbit;
+  const model::Spacecraft sc = model::Spacecraft::Build(s.model, {lab, s.environment.gravity});
+  const dynamics::InertiaIntegrals ii = dynamics::ComputeInertiaIntegrals(sc);  // about O, or B
   const model::MassProperties mp = sc.Mass();
 
   Reference ref;
   const ManeuverConfig& m = s.maneuver;
   ref.e = m.axis;
   ref.P = (m.about == "center_of_mass") ? mp.center_of_mass : s.model.FindPoint(m.about)->x;
+  if (lab) ref.P = sc.pivot();  // the joint B (placed by the model's suspension)
   const double I_axis = m.axis.dot(mp.InertiaAbout(ref.P) * m.axis);
   if (m.type == ManeuverConfig::Type::kBangBang)
     ref.profile = std::make_unique<maneuver::BangBang>(I_axis, m.angle, m.max_moment, m.actuator_rate);
@@ -83,7 +89,8 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
   csv << "time [s],theta_ref [rad],rate_ref [rad/s],moment_ref [" << s.model.units.force << " "
       << s.model.units.length << "],vibration energy [" << s.model.units.force << " " << s.model.units.length << "]";
   const bool nonlinear = c.equations == SimulationConfig::Equations::kNonlinear;
-  if (nonlinear) csv << ",total energy [" << s.model.units.force << " " << s.model.units.length << "],|H| [angular momentum]";
+  if (nonlinear) csv << ",total energy [" << s.model.units.force << " " << s.model.units.length << "]"
+                     << (lab ? ",|w_B| [" + s.model.units.length + "]" : std::string(",|H| [angular momentum]"));
   csv << "\n";
   double e_final = 0, e_peak = 0, dE = 0, dH = 0, peak_rate = 0;
   auto row = [&](double t, double evib, double etot, double H) {
@@ -105,26 +112,83 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
   auto vib = [&](const Eigen::Ref<const Vec>& q, const Eigen::Ref<const Vec>& qd) {
     return 0.5 * q.dot(ii.K_A * q) + 0.5 * qd.dot(ii.M_A * qd);
   };
-  if (nonlinear) {
+  // Shuttle-only actuation: the zero-order resultants (Eq. 44) of the rigid maneuver, on the
+  // body (about the pivot: O, or B in the laboratory where V = 0).
+  auto zero_order = [&](const dynamics::InertiaIntegrals& in) {
+    return [&ref, &in](double t, const Eigen::Ref<const Vec>&, dynamics::Loads& L) {
+      dynamics::ReferenceMotion r;
+      ref.Motion(t, r);
+      const Vec3 p0 = in.m * r.V + r.w.cross(in.S0), h0 = in.S0.cross(r.V) + in.I0 * r.w;
+      L.force = in.m * r.dV - in.S0.cross(r.dw) + r.w.cross(p0);
+      L.moment = in.S0.cross(r.dV) + in.I0 * r.dw + r.w.cross(h0) + r.V.cross(p0);
+    };
+  };
+  std::string orbit_report;
+  double lvlh_angle = 0;  // orbit: largest angle between the body and the LVLH frame [rad]
+  if (nonlinear && lab) {
+    const model::GravityEquilibrium eqm = model::SolveGravityEquilibrium(sc, s.environment.gravity);
+    const dynamics::LabModel L = dynamics::BuildLabModel(sc, eqm, {c.modes, c.cable_modes});
+    dynamics::NonlinearLabOptions opt;
+    opt.damping_ratio = c.damping_ratio;
+    if (ref.profile) {
+      auto f = zero_order(L.body);
+      opt.loads = [f](double t, const Eigen::Ref<const Vec>& y, dynamics::Loads& l) {
+        f(t, y, l);
+        l.force.setZero();  // the joint carries the force; the actuators give the moment
+      };
+    }
+    dynamics::NonlinearLab sys(L, opt);
+    setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    dof = sys.n_eta() + 3 + sys.n();
+    Vec y0 = sys.Equilibrium();
+    if (c.initial_mode_amplitude != 0)
+      y0.segment(sys.q_at(), sys.n()) += c.initial_mode_amplitude * dynamics::ClampedAppendageModes(L.body, 1).col(0);
+    y0.segment<3>(sys.w_at()) = c.initial_angular_velocity;
+    const double E_rest = sys.Energy(sys.Equilibrium()), E0 = sys.Energy(y0) - E_rest;
+    integrate::CvodeIntegrator cv(sys, co);
+    row(0, sys.VibrationEnergy(y0), E0, sys.JointDisplacement(y0).norm());
+    res = cv.Integrate(0, y0, times, [&](double t, const Vec& y) {
+      const double E = sys.Energy(y) - E_rest;  // energy of the motion about the hanging state
+      if (!ref.profile && E0 > 0) dE = std::max(dE, std::abs(E - E0) / E0);
+      row(t, sys.VibrationEnergy(y), E, sys.JointDisplacement(y).norm());
+    });
+    stats = cv.stats();
+  } else if (nonlinear) {
     const dynamics::InertiaIntegrals iin =
         c.modes > 0 ? dynamics::Project(ii, dynamics::ClampedAppendageModes(ii, c.modes)) : ii;
     dynamics::NonlinearFreeOptions opt;
     opt.damping_ratio = c.damping_ratio;
-    if (ref.profile)  // shuttle-only actuation: the zero-order resultants (Eq. 44) on the body
-      opt.loads = [&](double t, const Eigen::Ref<const Vec>&, dynamics::Loads& L) {
-        dynamics::ReferenceMotion r;
-        ref.Motion(t, r);
-        const Vec3 p0 = iin.m * r.V + r.w.cross(iin.S0), h0 = iin.S0.cross(r.V) + iin.I0 * r.w;
-        L.force = iin.m * r.dV - iin.S0.cross(r.dw) + r.w.cross(p0);
-        L.moment = iin.S0.cross(r.dV) + iin.I0 * r.dw + r.w.cross(h0) + r.V.cross(p0);
-      };
+    if (orbit) opt.earth_gm = s.model.units.earth_gm;
+    if (ref.profile) opt.loads = zero_order(iin);
     dynamics::NonlinearFree sys(iin, opt);
     setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     dof = 6 + iin.n;
     Vec q0 = Vec::Zero(iin.n);
     if (c.initial_mode_amplitude != 0) q0 = c.initial_mode_amplitude * dynamics::ClampedAppendageModes(iin, 1).col(0);
-    const Vec y0 = dynamics::MakeFreeState(sys, Vec3::Zero(), Eigen::Quaterniond::Identity(), q0, Vec3::Zero(),
-                                           c.initial_angular_velocity, Vec());
+    Vec3 R0 = Vec3::Zero(), V0 = Vec3::Zero(), w0 = c.initial_angular_velocity;
+    Eigen::Quaterniond att = Eigen::Quaterniond::Identity();
+    if (orbit) {
+      // At perigee: R along X, velocity along Y (inertial), orbit normal Z.
+      const double GM = s.model.units.earth_gm, e = s.environment.eccentricity;
+      const double rp = s.model.units.earth_radius + s.environment.altitude, vp = std::sqrt(GM * (1 + e) / rp);
+      R0 = Vec3(rp, 0, 0);
+      if (s.environment.attitude == "lvlh") {
+        // x0 along the velocity (Y), z0 toward the Earth (-X), y0 = z0 x x0 (-Z); turning at
+        // the orbit's angular rate about -y0.
+        Mat3 C;
+        C.col(0) = Vec3::UnitY();
+        C.col(2) = -Vec3::UnitX();
+        C.col(1) = C.col(2).cross(C.col(0));
+        att = Eigen::Quaterniond(C);
+        w0 += Vec3(0, -vp / rp, 0);
+      }
+      V0 = att.toRotationMatrix().transpose() * Vec3(0, vp, 0);
+      const double a_orb = rp / (1 - e);
+      const double period = 2 * 3.14159265358979323846 * std::sqrt(a_orb * a_orb * a_orb / GM);
+      orbit_report = "orbit: perigee altitude " + Fmt("%.6g", s.environment.altitude) + " " + s.model.units.length +
+                     ", e = " + Fmt("%.4g", e) + ", period " + Fmt("%.2f", period) + " s\n";
+    }
+    const Vec y0 = dynamics::MakeFreeState(sys, R0, att, q0, V0, w0, Vec());
     const double E0 = sys.Energy(y0);
     const Vec3 H0 = sys.AngularMomentum(y0);
     integrate::CvodeIntegrator cv(sys, co);
@@ -132,6 +196,16 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
     res = cv.Integrate(0, y0, times, [&](double t, const Vec& y) {
       const double E = sys.Energy(y);
       const Vec3 H = sys.AngularMomentum(y);
+      if (orbit) {  // attitude against the local vertical/local horizontal frame
+        const Mat3 Cib = Eigen::Quaterniond(y[3], y[4], y[5], y[6]).normalized().toRotationMatrix();
+        const Vec3 R = y.segment<3>(dynamics::NonlinearFree::kR), Vi = Cib * y.segment<3>(sys.V_at());
+        Mat3 Cl;
+        Cl.col(2) = -R.normalized();
+        Cl.col(1) = -R.cross(Vi).normalized();
+        Cl.col(0) = Cl.col(1).cross(Cl.col(2));
+        const double c = std::clamp(((Cl.transpose() * Cib).trace() - 1) / 2, -1.0, 1.0);
+        lvlh_angle = std::max(lvlh_angle, std::acos(c));
+      }
       if (!ref.profile) {
         dE = std::max(dE, std::abs(E - E0) / std::abs(E0));
         dH = std::max(dH, (H - H0).norm() / H0.norm());
@@ -204,7 +278,7 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
     j["maneuver"]["inertia_about_axis"] = I_axis;
   } else if (nonlinear) {
     j["conservation"]["energy_rel_drift"] = dE;
-    j["conservation"]["momentum_rel_drift"] = dH;
+    if (!lab) j["conservation"]["momentum_rel_drift"] = dH;  // gravity and the ceiling act in the lab
   }
   std::ostringstream rep;
   rep << "scole-sim: " << s.model.name << ", " << ToString(s.environment.type) << ", " << ToString(c.equations)
@@ -215,9 +289,17 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
         << Fmt("%.4f", t_man) << " s";
     for (double ts : ref.profile->switch_times()) rep << ", switch " << Fmt("%.4f", ts) << " s";
     rep << ", peak rate " << Fmt("%.4f", peak_rate) << " rad/s\n";
+  } else if (nonlinear && lab) {
+    rep << "conservation: energy of the motion about the hanging state " << Fmt("%.2e", dE) << " (max relative drift)\n";
   } else if (nonlinear) {
     rep << "conservation: energy " << Fmt("%.2e", dE) << ", angular momentum " << Fmt("%.2e", dH) << " (max relative drift)\n";
   }
+  if (orbit) {
+    j["orbit"]["max_angle_from_lvlh_deg"] = lvlh_angle * 180 / 3.14159265358979323846;
+    orbit_report += "attitude: at most " + Fmt("%.4f", lvlh_angle * 180 / 3.14159265358979323846) +
+                    " deg from the LVLH frame\n";
+  }
+  rep << orbit_report;
   rep << "vibration energy: final " << Fmt("%.6g", e_final) << ", peak " << Fmt("%.6g", e_peak) << " ["
       << s.model.units.force << " " << s.model.units.length << "]\n";
   if (!c.export_times.empty()) {

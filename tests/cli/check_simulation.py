@@ -20,7 +20,7 @@ def get(doc, dotted):
 
 
 def main(argv):
-    summary_path, csv_path, _ = argv[1:]
+    summary_path, csv_path, environment = argv[1:]
     with open(summary_path, encoding="utf-8") as f:
         doc = json.load(f)
     problems = []
@@ -37,7 +37,9 @@ def main(argv):
             except (KeyError, TypeError):
                 problems.append("missing key " + key)
     if "conservation" in doc:
-        for key in ["energy_rel_drift", "momentum_rel_drift"]:
+        # In the laboratory gravity and the ceiling exert moments: energy alone is conserved.
+        keys = ["energy_rel_drift"] + ([] if environment == "laboratory" else ["momentum_rel_drift"])
+        for key in keys:
             v = doc["conservation"].get(key)
             if not isinstance(v, (int, float)) or not math.isfinite(v) or v > 1e-6:
                 problems.append("conservation.%s = %r (expected a drift below 1e-6)" % (key, v))

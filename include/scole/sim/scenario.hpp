@@ -18,6 +18,13 @@ struct EnvironmentConfig {
   EnvironmentType type = EnvironmentType::kSpace;
   /// |g| in the model's units; NaN until resolved (then the unit system's standard gravity).
   double gravity = 0;
+  // Orbit (Eq. 11: point-mass Earth, GM of the model's unit system): perigee altitude above the
+  // equatorial radius [length], eccentricity, and the initial attitude: "lvlh" (body axes on
+  // the local vertical/local horizontal frame and turning with it, x0 along the velocity,
+  // z0 toward the Earth's centre), or "inertial" (not turning).
+  double altitude = 0;
+  double eccentricity = 0;
+  std::string attitude = "lvlh";
 };
 
 struct ModesConfig {
@@ -40,7 +47,7 @@ struct ManeuverConfig {
   std::string about = "center_of_mass";  ///< rotation point: center_of_mass or a point name
 };
 
-/// Time integration of the equations of motion (free space).
+/// Time integration of the equations of motion (free space; orbit and laboratory: nonlinear).
 struct SimulationConfig {
   enum class Equations { kNonlinear, kFirstOrder, kQuasiModal } equations = Equations::kQuasiModal;
   int modes = 20;            ///< quasi-modal: pre-maneuver modes (rigid included);
@@ -49,6 +56,7 @@ struct SimulationConfig {
   double duration = 0;       ///< [s]; 0: maneuver end + 2 s
   double output_step = 0.01; ///< [s]
   double damping_ratio = 0;  ///< modal damping of the appendage (nonlinear)
+  int cable_modes = 8;       ///< laboratory, nonlinear: Craig-Bampton cable modes (0: every FE DOF)
   std::string method = "bdf";
   double rtol = 1e-8, atol = 1e-10;
   int max_order = 0;

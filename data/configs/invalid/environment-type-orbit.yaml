@@ -1,5 +1,0 @@
-# expect: not an allowed value
-# Mistake: 'orbit', which is not implemented yet.
-model: ../../models/scole.yaml
-environment:
-  type: orbit

@@ -1,0 +1,5 @@
+# expect: altitude
+# Mistake: an orbit without its altitude.
+model: ../../models/scole.yaml
+environment:
+  type: orbit
