@@ -1,5 +1,8 @@
 #include "scole/dynamics/first_order.hpp"
 
+#include <algorithm>
+#include <limits>
+
 #include <Eigen/Eigenvalues>
 
 #include "scole/fe/modal.hpp"
@@ -301,6 +304,25 @@ SingleAxisLinear::SingleAxisLinear(const LinearizedEquations& eq, const Vec3& ax
   fa_ = 0.5 * (fp - fm);
   faa_ = 0.5 * (fp + fm) - f0;
   fb_ = fb1 - f0;
+  // Polarisation leaves round-off (eps times the operands) where the exact value is zero: drop
+  // it, so that the full-order matrices keep the FE model's sparsity.
+  auto clean = [](Mat& A, double scale) {
+    const double tol = 64 * std::numeric_limits<double>::epsilon() * scale;
+    A = (A.array().abs() <= tol).select(0.0, A);
+  };
+  const double sK = std::max({K0_.cwiseAbs().maxCoeff(), Kp.cwiseAbs().maxCoeff(), Km.cwiseAbs().maxCoeff(),
+                              Kb1.cwiseAbs().maxCoeff()});
+  const double sG = std::max(Gp.cwiseAbs().maxCoeff(), Gm.cwiseAbs().maxCoeff());
+  clean(Ga_, sG);
+  clean(Ka_, sK);
+  clean(Kaa_, sK);
+  clean(Kb_, sK);
+  const Mat* mats[5] = {&Ga_, &K0_, &Ka_, &Kb_, &Kaa_};
+  Eigen::Index nnz = 0;
+  for (const Mat* A : mats) nnz += (A->array() != 0.0).count();
+  use_sparse_ = n_ > 60 && nnz < Eigen::Index(5) * n_ * n_ / 4;  // under a quarter full
+  if (use_sparse_)
+    for (int i = 0; i < 5; ++i) sparse_[i] = mats[i]->sparseView();
 }
 
 void SingleAxisLinear::Residual(const ReferenceMotion& ref, const Eigen::Ref<const Vec>& x,
@@ -308,6 +330,16 @@ void SingleAxisLinear::Residual(const ReferenceMotion& ref, const Eigen::Ref<con
                                 Eigen::Ref<Vec> r) const {
   const double a = ref.w.dot(e_), b = ref.dw.dot(e_);
   r.noalias() = M_ * xdd;
+  if (use_sparse_) {
+    r.noalias() += sparse_[1] * x;
+    if (a != 0) {
+      r.noalias() += a * (sparse_[0] * xd);
+      r.noalias() += a * (sparse_[2] * x);
+      r.noalias() += (a * a) * (sparse_[4] * x);
+    }
+    if (b != 0) r.noalias() += b * (sparse_[3] * x);
+    return;
+  }
   r.noalias() += K0_ * x;
   if (a != 0) {
     r.noalias() += a * (Ga_ * xd);
@@ -336,6 +368,38 @@ FirstOrderOde::FirstOrderOde(const LinearizedEquations& eq, ReferenceFn referenc
   r_.resize(eq.dof());
   f_.resize(eq.dof());
   single_axis_ = dynamic_cast<const SingleAxisLinear*>(&eq);
+  if (single_axis_) {
+    const int N = eq.dof();
+    G_ = Mat::Zero(N, N);
+    K_ = Mat::Zero(N, N);
+    Kn_ = Mat::Zero(N, N);
+    Sn_ = Mat::Zero(N, N);
+    lu_ = Eigen::PartialPivLU<Mat>(N);
+    w_ = Vec::Zero(N);
+  }
+}
+
+bool FirstOrderOde::NewtonSetup(double t, const Eigen::Ref<const Vec>&, double gamma) {
+  // (I - gamma J) [a; b] = [r1; r2] with J = [0, 1; -M^-1 K, -M^-1 G] is
+  //   (M + gamma G + gamma^2 K) b = M r2 - gamma K r1,  a = r1 + gamma b.
+  ReferenceMotion ref;
+  reference_(t, ref);
+  single_axis_->Matrices(ref, G_, Kn_);
+  Sn_ = eq_.M();
+  Sn_ += gamma * G_;
+  Sn_ += (gamma * gamma) * Kn_;
+  lu_.compute(Sn_);
+  gamma_ = gamma;
+  return true;
+}
+
+bool FirstOrderOde::NewtonSolve(Eigen::Ref<Vec> bx) {
+  const int N = eq_.dof();
+  w_.noalias() = eq_.M() * bx.tail(N);
+  w_.noalias() -= gamma_ * (Kn_ * bx.head(N));
+  bx.tail(N) = lu_.solve(w_);
+  bx.head(N) += gamma_ * bx.tail(N);
+  return true;
 }
 
 bool FirstOrderOde::Jacobian(double t, const Eigen::Ref<const Vec>&, Eigen::Ref<Mat> J) {

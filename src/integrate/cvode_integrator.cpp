@@ -35,6 +35,7 @@ struct CvodeIntegrator::Impl {
   SUNNonlinearSolver NLS = nullptr;
   std::string last_message;
   int n;
+  long newton_setups = 0;
 
   static int Rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
     auto* self = static_cast<Impl*>(user);
@@ -51,6 +52,43 @@ struct CvodeIntegrator::Impl {
     Eigen::Map<Mat> Jm(SUNDenseMatrix_Data(J), self->n, self->n);  // column-major, as Eigen
     return self->system.Jacobian(t, ym, Jm) ? 0 : 1;
   }
+  // A matrix-embedded SUNLinearSolver that hands the Newton systems to the OdeSystem. CVODE
+  // 6.4 does not call the setup of such a solver, so it is done here with CVODE's own rules
+  // for its matrix: refactor at the first solve, when gamma has moved by more than 30 % or
+  // 20 steps have passed; in between, scale the correction by 2 / (1 + gamma/gamma_setup) as
+  // CVODE does for a stale BDF matrix (cvLsSolve).
+  double gamma_setup = 0;
+  long steps_setup = -1;
+  static SUNLinearSolver_Type EmbeddedType(SUNLinearSolver) { return SUNLINEARSOLVER_MATRIX_EMBEDDED; }
+  static int EmbeddedSolve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
+    auto* self = static_cast<Impl*>(S->content);
+    sunrealtype gamma = 0;
+    long nst = 0;
+    if (CVodeGetCurrentGamma(self->mem, &gamma) != CV_SUCCESS || CVodeGetNumSteps(self->mem, &nst) != CV_SUCCESS)
+      return SUNLS_MEM_FAIL;
+    if (self->steps_setup < 0 || std::abs(gamma / self->gamma_setup - 1) > 0.3 || nst > self->steps_setup + 20) {
+      sunrealtype t = 0;
+      N_Vector ycur = nullptr;
+      if (CVodeGetCurrentTime(self->mem, &t) != CV_SUCCESS || CVodeGetCurrentState(self->mem, &ycur) != CV_SUCCESS)
+        return SUNLS_MEM_FAIL;
+      const Eigen::Map<const Vec> ym(N_VGetArrayPointer(ycur), self->n);
+      if (!self->system.NewtonSetup(t, ym, gamma)) return SUNLS_PSET_FAIL_REC;
+      self->gamma_setup = gamma;
+      self->steps_setup = nst;
+      ++self->newton_setups;
+    }
+    Eigen::Map<Vec> xm(N_VGetArrayPointer(x), self->n);
+    xm = Eigen::Map<const Vec>(N_VGetArrayPointer(b), self->n);
+    if (!self->system.NewtonSolve(xm)) return SUNLS_PSOLVE_FAIL_REC;
+    if (gamma != self->gamma_setup) xm *= 2.0 / (1.0 + gamma / self->gamma_setup);
+    return SUNLS_SUCCESS;
+  }
+  static int EmbeddedFree(SUNLinearSolver S) {
+    S->content = nullptr;
+    SUNLinSolFreeEmpty(S);
+    return SUNLS_SUCCESS;
+  }
+
   static void ErrHandler(int, const char*, const char*, char* msg, void* user) {
     static_cast<Impl*>(user)->last_message = msg;
   }
@@ -70,7 +108,15 @@ struct CvodeIntegrator::Impl {
     if (o.max_order > 0) Check(CVodeSetMaxOrd(mem, o.max_order), "CVodeSetMaxOrd");
     if (o.method == Method::kBdf && o.stability_limit_detection)
       Check(CVodeSetStabLimDet(mem, SUNTRUE), "CVodeSetStabLimDet");
-    if (o.method == Method::kBdf) {
+    if (o.method == Method::kBdf && s.HasNewtonSolver()) {
+      LS = SUNLinSolNewEmpty(ctx);
+      if (!LS) throw NumericalError("CVODE allocation failed", "CV_MEM_FAIL");
+      LS->content = this;
+      LS->ops->gettype = &EmbeddedType;
+      LS->ops->solve = &EmbeddedSolve;
+      LS->ops->free = &EmbeddedFree;
+      Check(CVodeSetLinearSolver(mem, LS, nullptr), "CVodeSetLinearSolver");
+    } else if (o.method == Method::kBdf) {
       A = SUNDenseMatrix(n, n, ctx);
       LS = SUNLinSol_Dense(y, A, ctx);
       Check(CVodeSetLinearSolver(mem, LS, A), "CVodeSetLinearSolver");
@@ -103,6 +149,7 @@ IntegrationResult CvodeIntegrator::Integrate(double t0, const Vec& y0, const std
   Impl& m = *impl_;
   Eigen::Map<Vec>(N_VGetArrayPointer(m.y), m.n) = y0;
   m.Check(CVodeReInit(m.mem, t0, m.y), "CVodeReInit");
+  m.steps_setup = -1;  // the step counter restarts
   IntegrationResult r;
   r.last_good_time = t0;
   Vec out(m.n);
@@ -134,7 +181,8 @@ CvodeStats CvodeIntegrator::stats() const {
   CVodeGetNumErrTestFails(mem, &s.error_test_fails);
   CVodeGetNumNonlinSolvIters(mem, &s.nonlin_iters);
   CVodeGetNumNonlinSolvConvFails(mem, &s.nonlin_conv_fails);
-  if (impl_->LS) CVodeGetNumJacEvals(mem, &s.jac_evals);
+  if (impl_->A) CVodeGetNumJacEvals(mem, &s.jac_evals);
+  if (impl_->system.HasNewtonSolver() && impl_->options.method == Method::kBdf) s.lin_setups = impl_->newton_setups;
   CVodeGetLastStep(mem, &s.last_step);
   return s;
 }

@@ -261,6 +261,7 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
   js["steps"] = static_cast<int>(stats.steps);
   js["rhs_evals"] = static_cast<int>(stats.rhs_evals);
   js["jacobian_evals"] = static_cast<int>(stats.jac_evals);
+  js["linear_solver_setups"] = static_cast<int>(stats.lin_setups);
   js["wall_time_s"] = wall;
   js["setup_time_s"] = setup;
   js["integration_time_s"] = wall - setup;

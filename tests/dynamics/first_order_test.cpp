@@ -299,6 +299,69 @@ TEST(SingleAxisLinear, EqualsTheOperatorForAnyRollRateAndAcceleration) {
 namespace scole::dynamics {
 namespace {
 
+// The same system with only the right-hand side and the dense Jacobian visible: CVODE then
+// factorises the 2N x 2N Newton matrix itself.
+class DenseNewton : public integrate::OdeSystem {
+ public:
+  explicit DenseNewton(FirstOrderOde& ode) : ode_(ode) {}
+  int size() const override { return ode_.size(); }
+  bool Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> yd) override { return ode_.Rhs(t, y, yd); }
+  bool HasJacobian() const override { return true; }
+  bool Jacobian(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Mat> J) override { return ode_.Jacobian(t, y, J); }
+
+ private:
+  FirstOrderOde& ode_;
+};
+
+TEST(SingleAxisLinear, FullOrderSparseFormAndNewtonSolverAgreeWithTheDenseOnes) {
+  // Full FE order (the sparse storage of the affine matrices), BDF with the N x N Newton
+  // solver (M + gamma G + gamma^2 K) against CVODE's own dense 2N x 2N one.
+  const model::Spacecraft sc = model::Spacecraft::Build(testing::FlexibleArms(5), {false, 0.0});
+  const InertiaIntegrals ii = ComputeInertiaIntegrals(sc);
+  FirstOrderFree full(ii, Stiffening::kConsistent);
+  const Vec3 e = Vec3(0.2, 1, 0.1).normalized(), P(0.1, 0.2, -0.1);
+  SingleAxisLinear sa(full, e, -e.cross(P));
+  ASSERT_GT(sa.dof(), 60);  // the sparse path
+  ReferenceMotion r;
+  r.w = 0.9 * e;
+  r.dw = 1.3 * e;
+  r.V = -r.w.cross(P);
+  r.dV = -r.dw.cross(P);
+  const int n = sa.dof();
+  const Vec x = Vec::LinSpaced(n, -1, 1), xd = Vec::LinSpaced(n, 0.5, -0.3), xdd = Vec::LinSpaced(n, 0.1, 0.2);
+  Vec r1(n), r2(n);
+  full.Residual(r, x, xd, xdd, r1);
+  sa.Residual(r, x, xd, xdd, r2);
+  EXPECT_LT((r1 - r2).norm(), 1e-10 * r1.norm());  // round-off of the polarisation
+
+  auto spin = [&](double t, ReferenceMotion& m) {  // smooth spin-up to 0.8 rad/s in 2 s
+    const double s = std::min(t / 2.0, 1.0), pi = std::numbers::pi;
+    const double a = 0.8 * (s - std::sin(2 * pi * s) / (2 * pi)), b = t < 2.0 ? 0.4 * (1 - std::cos(2 * pi * s)) : 0.0;
+    m.w = a * e;
+    m.dw = b * e;
+    m.V = -m.w.cross(P);
+    m.dV = -m.dw.cross(P);
+  };
+  FirstOrderOde ode(sa, spin, true);
+  ASSERT_TRUE(ode.HasNewtonSolver());
+  DenseNewton dense(ode);
+  integrate::CvodeOptions o;
+  o.method = integrate::Method::kBdf;
+  o.rtol = 1e-7;
+  o.atol = 1e-10;
+  o.max_order = 2;
+  Vec y_newton, y_dense;
+  integrate::CvodeIntegrator a(ode, o), b(dense, o);
+  ASSERT_TRUE(a.Integrate(0, Vec::Zero(ode.size()), {1.0}, [&](double, const Vec& y) { y_newton = y; }).ok);
+  ASSERT_TRUE(b.Integrate(0, Vec::Zero(ode.size()), {1.0}, [&](double, const Vec& y) { y_dense = y; }).ok);
+  ASSERT_GT(y_dense.norm(), 0);
+  // Two integrations at rtol 1e-7 with different Newton matrices: they agree to the Newton
+  // iterations' convergence tolerance (a fraction of rtol), far below 1e-5 of the response.
+  EXPECT_LT((y_newton - y_dense).norm(), 1e-5 * y_dense.norm());
+  EXPECT_GT(a.stats().lin_setups, 0);
+  std::cout << "dof " << n << ": steps " << a.stats().steps << " (N x N Newton), " << b.stats().steps << " (dense)\n";
+}
+
 TEST(FirstOrder, ModalDampingActsOnTheClampedModes) {
   // With damping ratio zeta, the q-q block of the velocity matrix at rest is C, and the clamped
   // modes X (X^T M_A X = 1) see X^T C X = diag(2 zeta w): each mode decays at its own ratio.

@@ -9,6 +9,7 @@
 /// The operator form Residual() is what time stepping uses (no matrix is assembled, nothing
 /// allocated); Assemble() builds the matrices for export and eigenvalues.
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <array>
 #include <functional>
 #include <memory>
@@ -165,6 +166,10 @@ class SingleAxisLinear : public LinearizedEquations {
   Vec3 e_;
   Mat M_, Ga_, K0_, Ka_, Kb_, Kaa_;
   Vec fa_, fb_, faa_;
+  // Sparse copies for the right-hand side when the matrices are mostly zero (full FE order),
+  // [Ga, K0, Ka, Kb, Kaa]; empty when dense storage is faster (quasi-modal).
+  std::array<SpMat, 5> sparse_;
+  bool use_sparse_ = false;
 };
 
 /// Eq. 50 as a first-order ODE for CVODE: y = [x | x'], x'' = M^{-1} (F* - G x' - K x).
@@ -183,6 +188,11 @@ class FirstOrderOde : public integrate::OdeSystem {
   /// With a SingleAxisLinear system the exact Jacobian [[0, 1], [-M^-1 K, -M^-1 G]] is cheap.
   bool HasJacobian() const override { return single_axis_ != nullptr; }
   bool Jacobian(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Mat> J) override;
+  /// With a SingleAxisLinear system BDF's Newton systems are solved through the N x N matrix
+  /// M + gamma G + gamma^2 K (docs/theory.md, Sec. 8): 8 times cheaper than the 2N x 2N one.
+  bool HasNewtonSolver() const override { return single_axis_ != nullptr; }
+  bool NewtonSetup(double t, const Eigen::Ref<const Vec>& y, double gamma) override;
+  bool NewtonSolve(Eigen::Ref<Vec> bx) override;
 
  private:
   const LinearizedEquations& eq_;
@@ -193,6 +203,11 @@ class FirstOrderOde : public integrate::OdeSystem {
   Vec zero_, r_, f_;
   const SingleAxisLinear* single_axis_ = nullptr;
   Mat G_, K_;
+  // Newton solver workspace: K and gamma at the last setup, the factorised N x N matrix.
+  Mat Kn_, Sn_;
+  Eigen::PartialPivLU<Mat> lu_;
+  double gamma_ = 0;
+  Vec w_;
 };
 
 }  // namespace scole::dynamics

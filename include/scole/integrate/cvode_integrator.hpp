@@ -22,6 +22,13 @@ class OdeSystem {
   /// HasJacobian(); CVODE then uses it instead of difference quotients.
   virtual bool HasJacobian() const { return false; }
   virtual bool Jacobian(double /*t*/, const Eigen::Ref<const Vec>& /*y*/, Eigen::Ref<Mat> /*J*/) { return false; }
+  /// Optional: the system solves BDF's Newton systems (I - gamma J) x = b itself, exploiting
+  /// its structure (a second-order system needs an N x N factorisation, not 2N x 2N). When
+  /// HasNewtonSolver(), CVODE calls NewtonSetup when it would refactor its matrix and
+  /// NewtonSolve for each Newton iteration (b in, x out, in place). Both must not allocate.
+  virtual bool HasNewtonSolver() const { return false; }
+  virtual bool NewtonSetup(double /*t*/, const Eigen::Ref<const Vec>& /*y*/, double /*gamma*/) { return false; }
+  virtual bool NewtonSolve(Eigen::Ref<Vec> /*bx*/) { return false; }
 };
 
 enum class Method { kBdf, kAdams };
