@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 #include <Eigen/Eigenvalues>
 
@@ -26,6 +27,8 @@ std::array<double, 12> StiffeningCoefficients(const ReferenceMotion& ref) {
 
 FirstOrderFree::FirstOrderFree(const InertiaIntegrals& ii, Stiffening stiffening, double damping_ratio)
     : I_(ii), stiffening_(stiffening), n_(ii.n) {
+  if (stiffening_ == Stiffening::kConsistent && n_ > 0 && ii.KG_basis[0].rows() != n_)
+    throw std::invalid_argument("FirstOrderFree: consistent stiffening needs the integrals' KG_basis");
   if (damping_ratio > 0 && n_ > 0) {
     // C = M_A X diag(2 zeta w) X^T M_A over all clamped modes (X^T M_A X = 1).
     const Mat MA = Mat(I_.M_A);
@@ -328,10 +331,15 @@ SingleAxisLinear::SingleAxisLinear(const LinearizedEquations& eq, const Vec3& ax
 void SingleAxisLinear::Residual(const ReferenceMotion& ref, const Eigen::Ref<const Vec>& x,
                                 const Eigen::Ref<const Vec>& xd, const Eigen::Ref<const Vec>& xdd,
                                 Eigen::Ref<Vec> r) const {
+  Restoring(ref, x, xd, r);
+  r.noalias() += M_ * xdd;
+}
+
+void SingleAxisLinear::Restoring(const ReferenceMotion& ref, const Eigen::Ref<const Vec>& x,
+                                 const Eigen::Ref<const Vec>& xd, Eigen::Ref<Vec> r) const {
   const double a = ref.w.dot(e_), b = ref.dw.dot(e_);
-  r.noalias() = M_ * xdd;
   if (use_sparse_) {
-    r.noalias() += sparse_[1] * x;
+    r.noalias() = sparse_[1] * x;
     if (a != 0) {
       r.noalias() += a * (sparse_[0] * xd);
       r.noalias() += a * (sparse_[2] * x);
@@ -340,7 +348,7 @@ void SingleAxisLinear::Residual(const ReferenceMotion& ref, const Eigen::Ref<con
     if (b != 0) r.noalias() += b * (sparse_[3] * x);
     return;
   }
-  r.noalias() += K0_ * x;
+  r.noalias() = K0_ * x;
   if (a != 0) {
     r.noalias() += a * (Ga_ * xd);
     r.noalias() += a * (Ka_ * x);
@@ -368,6 +376,7 @@ FirstOrderOde::FirstOrderOde(const LinearizedEquations& eq, ReferenceFn referenc
   r_.resize(eq.dof());
   f_.resize(eq.dof());
   single_axis_ = dynamic_cast<const SingleAxisLinear*>(&eq);
+  M_identity_ = (eq.M() - Mat::Identity(eq.dof(), eq.dof())).cwiseAbs().maxCoeff() < 1e-13;
   if (single_axis_) {
     const int N = eq.dof();
     G_ = Mat::Zero(N, N);
@@ -418,14 +427,17 @@ bool FirstOrderOde::Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec
   const int N = eq_.dof();
   ReferenceMotion ref;
   reference_(t, ref);
-  eq_.Residual(ref, y.head(N), y.tail(N), zero_, r_);
+  if (single_axis_)
+    single_axis_->Restoring(ref, y.head(N), y.tail(N), r_);
+  else
+    eq_.Residual(ref, y.head(N), y.tail(N), zero_, r_);
   f_.setZero();
   if (disturbance_) eq_.Forcing(ref, f_);
   if (forces_) forces_(t, y, f_);
   f_ -= r_;
   ydot.head(N) = y.tail(N);
   ydot.tail(N) = f_;
-  Mllt_.solveInPlace(ydot.tail(N));
+  if (!M_identity_) Mllt_.solveInPlace(ydot.tail(N));
   return true;
 }
 

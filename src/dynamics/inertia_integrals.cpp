@@ -21,7 +21,7 @@ constexpr int Eps(int i, int k, int l) {
 
 }  // namespace
 
-InertiaIntegrals ComputeInertiaIntegrals(const model::Spacecraft& sc) {
+InertiaIntegrals ComputeInertiaIntegrals(const model::Spacecraft& sc, bool stiffening_basis) {
   const fe::Mesh& mesh = sc.mesh();
   const int nf = sc.num_full();
   const Vec3 pivot = sc.pivot();
@@ -112,7 +112,7 @@ InertiaIntegrals ComputeInertiaIntegrals(const model::Spacecraft& sc) {
       for (int l = 0; l < 3; ++l)
         if (Eps(i, k, l) != 0) I.Phi_tilde.row(i) += double(Eps(i, k, l)) * I.a_kl[3 * k + l].transpose();
   // Consistent stiffening basis: static member forces under the 12 unit inertial loads.
-  if (I.n > 0) {
+  if (I.n > 0 && stiffening_basis) {
     Eigen::SimplicialLDLT<SpMat> ldlt(I.K_A);
     const int pairs[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
     Vec trace_a = I.a_kl[0] + I.a_kl[4] + I.a_kl[8];
@@ -151,7 +151,8 @@ InertiaIntegrals Project(const InertiaIntegrals& ii, const Mat& X) {
     p.a_kl[kl] = X.transpose() * ii.a_kl[kl];
   }
   for (int i = 0; i < 3; ++i) p.W[i] = proj(ii.W[i]);
-  for (int b = 0; b < 12; ++b) p.KG_basis[b] = proj(ii.KG_basis[b]);
+  if (ii.KG_basis[0].rows() == ii.n)
+    for (int b = 0; b < 12; ++b) p.KG_basis[b] = proj(ii.KG_basis[b]);
   p.Phi_bar = ii.Phi_bar * X;
   p.Phi_tilde = ii.Phi_tilde * X;
   return p;

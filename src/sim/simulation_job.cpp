@@ -51,10 +51,12 @@ std::string MatrixMarket(const Mat& A, const std::string& comment) {
 
 SimulationJobResult RunSimulationJob(const Scenario& s) {
   const SimulationConfig& c = *s.simulation;
+  const auto wall0 = std::chrono::steady_clock::now();  // setup (model, integrals, modes) included
   const bool lab = s.environment.type == EnvironmentType::kLaboratory;
   const bool orbit = s.environment.type == EnvironmentType::kOrbit;
   const model::Spacecraft sc = model::Spacecraft::Build(s.model, {lab, s.environment.gravity});
-  const dynamics::InertiaIntegrals ii = dynamics::ComputeInertiaIntegrals(sc);  // about O, or B
+  // About O, or B; the stiffening basis only when consistent stiffening is asked for.
+  const dynamics::InertiaIntegrals ii = dynamics::ComputeInertiaIntegrals(sc, c.consistent_stiffening);
   const model::MassProperties mp = sc.Mass();
 
   Reference ref;
@@ -104,7 +106,6 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
     e_peak = std::max(e_peak, evib);
   };
 
-  const auto wall0 = std::chrono::steady_clock::now();
   integrate::IntegrationResult res;
   integrate::CvodeStats stats;
   double setup = 0;  // building the equations (modes, projections), before integration
@@ -235,10 +236,16 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
     integrate::CvodeIntegrator cv(ode, co);
     const int N = eq->dof();
     row(0, 0, 0, 0);
+    // Quasi-modal: the vibration energy in the modal coordinates, X_q^T K_A X_q and X_q^T M_A X_q.
+    Mat Ku, Mu;
+    if (qm) {
+      const Mat Xq = qm->X().bottomRows(ii.n);
+      Ku = Xq.transpose() * (ii.K_A * Xq);
+      Mu = Xq.transpose() * (ii.M_A * Xq);
+    }
     res = cv.Integrate(0, Vec::Zero(ode.size()), times, [&](double t, const Vec& y) {
       if (qm) {
-        const Vec x = qm->Expand(y.head(N)), xd = qm->Expand(y.tail(N));
-        row(t, vib(x.tail(ii.n), xd.tail(ii.n)), 0, 0);
+        row(t, 0.5 * y.head(N).dot(Ku * y.head(N)) + 0.5 * y.tail(N).dot(Mu * y.tail(N)), 0, 0);
       } else {
         row(t, vib(y.segment(6, ii.n), y.segment(N + 6, ii.n)), 0, 0);
       }

@@ -160,6 +160,9 @@ class SingleAxisLinear : public LinearizedEquations {
   void Forcing(const ReferenceMotion& ref, Eigen::Ref<Vec> f) const override;
   /// G and K at one instant (dense), for a Jacobian.
   void Matrices(const ReferenceMotion& ref, Mat& G, Mat& K) const;
+  /// r = G x' + K x (the residual without the inertia term).
+  void Restoring(const ReferenceMotion& ref, const Eigen::Ref<const Vec>& x, const Eigen::Ref<const Vec>& xd,
+                 Eigen::Ref<Vec> r) const;
 
  private:
   int n_;
@@ -200,6 +203,7 @@ class FirstOrderOde : public integrate::OdeSystem {
   bool disturbance_;
   ForceFn forces_;
   Eigen::LLT<Mat> Mllt_;
+  bool M_identity_ = false;  // quasi-modal: X^T M X = 1, no solve needed
   Vec zero_, r_, f_;
   const SingleAxisLinear* single_axis_ = nullptr;
   Mat G_, K_;

@@ -37,7 +37,9 @@ struct InertiaIntegrals {
 
 /// Builds the integrals of the body and appendage about the hybrid pivot: O for a free
 /// Spacecraft, the joint B for a suspended one (the cable is left out: Eqs. 27, 33).
-InertiaIntegrals ComputeInertiaIntegrals(const model::Spacecraft& sc);
+/// `stiffening_basis`: also compute KG_basis (12 static solutions and geometric stiffness
+/// assemblies), needed only for consistent stiffening; otherwise KG_basis is left empty.
+InertiaIntegrals ComputeInertiaIntegrals(const model::Spacecraft& sc, bool stiffening_basis = true);
 
 /// The lowest `count` modes of the appendage clamped to the body, K_A x = w^2 M_A x, as
 /// columns of an n x count matrix (X^T M_A X = 1): the admissible functions of Eq. 7.
