@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <numbers>
+#include <vector>
 #include <stdexcept>
 
 #include <Eigen/Eigenvalues>
@@ -439,6 +441,37 @@ bool FirstOrderOde::Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec
   ydot.tail(N) = f_;
   if (!M_identity_) Mllt_.solveInPlace(ydot.tail(N));
   return true;
+}
+
+ModalEigenvalues FrozenEigenvalues(const Mat& M, const Mat& G, const Mat& K, int count) {
+  const int N = static_cast<int>(M.rows());
+  const Eigen::LLT<Mat> llt(M);
+  Mat A = Mat::Zero(2 * N, 2 * N);
+  A.topRightCorner(N, N).setIdentity();
+  A.bottomLeftCorner(N, N) = -llt.solve(K);
+  A.bottomRightCorner(N, N) = -llt.solve(G);
+  const Eigen::EigenSolver<Mat> es(A, false);
+  const auto& ev = es.eigenvalues();
+  const double scale = A.cwiseAbs().maxCoeff();
+  const double tol = 1e-10 * std::sqrt(scale);  // |Im| below this: a real root
+  std::vector<std::pair<double, double>> modes;  // (frequency [rad/s], real part)
+  std::vector<double> reals;
+  for (int i = 0; i < ev.size(); ++i) {
+    if (std::abs(ev[i].imag()) <= tol) reals.push_back(ev[i].real());
+    else if (ev[i].imag() > 0) modes.emplace_back(ev[i].imag(), ev[i].real());
+  }
+  std::sort(reals.begin(), reals.end());
+  for (std::size_t i = 0, j = reals.size(); i + 1 < j; ++i, --j) modes.emplace_back(0.0, reals[j - 1]);
+  std::sort(modes.begin(), modes.end());
+  const int n = std::min<int>(count, static_cast<int>(modes.size()));
+  ModalEigenvalues out;
+  out.real_parts.resize(n);
+  out.frequencies_hz.resize(n);
+  for (int i = 0; i < n; ++i) {
+    out.frequencies_hz[i] = modes[i].first / (2 * std::numbers::pi);
+    out.real_parts[i] = modes[i].second;
+  }
+  return out;
 }
 
 }  // namespace scole::dynamics

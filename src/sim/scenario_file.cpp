@@ -129,7 +129,8 @@ Scenario LoadScenario(const std::string& path) {
   if (root.Has("simulation")) {
     const YamlReader r = root["simulation"];
     r.ExpectMap({"equations", "modes", "stiffening", "duration", "output_step", "damping_ratio",
-                 "solver", "initial", "export_matrices_at", "cable_modes"});
+                 "solver", "initial", "export_matrices_at", "cable_modes", "eigenvalues_at",
+                 "eigen_count"});
     SimulationConfig c;
     if (r.Has("equations")) {
       const std::string e = r["equations"].AsChoice({"nonlinear", "first_order", "quasi_modal"});
@@ -174,6 +175,17 @@ Scenario LoadScenario(const std::string& path) {
         if (c.export_times.size() > 100) ex.Fail("too many export times", std::to_string(ex.size()), "at most 100");
       }
     }
+    if (r.Has("eigenvalues_at")) {
+      const YamlReader ev = r["eigenvalues_at"];
+      ev.ExpectSequence();
+      for (std::size_t i = 0; i < ev.size(); ++i) c.eigen_times.push_back(ev.At(i).Positive(true));
+      if (c.eigen_times.size() > 200) ev.Fail("too many times", std::to_string(ev.size()), "at most 200");
+      if (c.equations == SimulationConfig::Equations::kNonlinear)
+        ev.Fail("eigenvalues are those of the first-order equations", "", "equations: first_order or quasi_modal");
+    }
+    c.eigen_count = r.Get("eigen_count", c.eigen_count);
+    if (c.eigen_count < 1 || c.eigen_count > 500)
+      r["eigen_count"].Fail("out of range", std::to_string(c.eigen_count), "1 to 500");
     if (s.environment.type != EnvironmentType::kSpace && c.equations != SimulationConfig::Equations::kNonlinear)
       (r.Has("equations") ? r["equations"] : r).Fail(std::string("the first-order equations run in free space for now (in ") +
                               ToString(s.environment.type) + ", the nonlinear ones do)",

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -125,6 +126,8 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
     };
   };
   std::string orbit_report;
+  io::Json eigen_json;            // eigen_history (first-order runs with eigenvalues_at)
+  std::ostringstream eigen_csv;
   double lvlh_angle = 0;  // orbit: largest angle between the body and the LVLH frame [rad]
   if (nonlinear && lab) {
     const model::GravityEquilibrium eqm = model::SolveGravityEquilibrium(sc, s.environment.gravity);
@@ -231,6 +234,32 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
       eq = std::make_unique<dynamics::SingleAxisLinear>(*quasi, ref.e, -ref.e.cross(ref.P));
     }
     dof = eq->dof();
+    if (!c.eigen_times.empty()) {
+      // Frozen eigenvalues of the integrated equations at the requested instants (Tables 5-6).
+      const auto* sa = static_cast<const dynamics::SingleAxisLinear*>(eq.get());
+      Mat G, K;
+      io::Json& je = eigen_json;
+      je["times"] = c.eigen_times;
+      const int nt = static_cast<int>(c.eigen_times.size());
+      Mat re = Mat::Constant(nt, c.eigen_count, std::numeric_limits<double>::quiet_NaN()), fr = re;
+      for (int it = 0; it < nt; ++it) {
+        const double t = c.eigen_times[it];
+        dynamics::ReferenceMotion r;
+        ref.Motion(t, r);
+        sa->Matrices(r, G, K);
+        const dynamics::ModalEigenvalues ev = dynamics::FrozenEigenvalues(sa->M(), G, K, c.eigen_count);
+        re.row(it).head(ev.real_parts.size()) = ev.real_parts.transpose();
+        fr.row(it).head(ev.frequencies_hz.size()) = ev.frequencies_hz.transpose();
+        eigen_csv << Fmt("%.6g", t);
+        for (int i = 0; i < ev.real_parts.size(); ++i)
+          eigen_csv << "," << Fmt("%.9g", ev.real_parts[i]) << "," << Fmt("%.9g", ev.frequencies_hz[i]);
+        eigen_csv << "\n";
+      }
+      je["real_parts"] = re;
+      je["frequencies_hz"] = fr;
+      je["equations"] = ToString(c.equations);
+      je["dof"] = eq->dof();
+    }
     dynamics::FirstOrderOde ode(*eq, [&](double t, dynamics::ReferenceMotion& r) { ref.Motion(t, r); }, true);
     setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     integrate::CvodeIntegrator cv(ode, co);
@@ -328,6 +357,15 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
       out.matrices.emplace_back(tag + "F.mtx", MatrixMarket(F, "F* (maneuver disturbance)" + what));
     }
     j["simulation"]["exported_matrices"] = static_cast<int>(out.matrices.size());
+  }
+  if (!c.eigen_times.empty()) {
+    j["eigen_history"] = eigen_json;
+    std::ostringstream head;
+    head << "time [s]";
+    for (int i = 1; i <= c.eigen_count; ++i) head << ",mode " << i << " real part [1/s],mode " << i << " frequency [Hz]";
+    out.matrices.emplace_back("eigen-history.csv", head.str() + "\n" + eigen_csv.str());
+    rep << "eigenvalues: " << c.eigen_times.size() << " instants, " << c.eigen_count
+        << " modes each (summary.json eigen_history, eigen-history.csv)\n";
   }
   out.history_csv = csv.str();
   out.report = rep.str();

@@ -175,6 +175,18 @@ class SingleAxisLinear : public LinearizedEquations {
   bool use_sparse_ = false;
 };
 
+/// Eigenvalues of Eq. 50 frozen at one instant (Sec. VII, Tables 5-6): the roots of
+/// det(lambda^2 M + lambda G + K) = 0, from the 2N x 2N state matrix [0, 1; -M^-1 K, -M^-1 G].
+/// One value per mode: the root with Im > 0 of a complex pair; real roots (rigid modes, a
+/// divergence) paired largest with smallest, the larger kept. Ascending by frequency, the first
+/// `count`. Absolute accuracy about 1e-16 |A| (the stiffest mode squared): fine for the
+/// quasi-modal form, ~1e-6 rad/s in the real parts at full FE order.
+struct ModalEigenvalues {
+  Vec real_parts;      ///< [1/s]; > 0: the mode's participation grows (non-self-adjoint)
+  Vec frequencies_hz;  ///< Im / 2 pi
+};
+ModalEigenvalues FrozenEigenvalues(const Mat& M, const Mat& G, const Mat& K, int count);
+
 /// Eq. 50 as a first-order ODE for CVODE: y = [x | x'], x'' = M^{-1} (F* - G x' - K x).
 /// The reference motion and the forcing come from callbacks (allocation-free, called inside
 /// the right-hand side). F* defaults to [0 | 0 | Q_0] (the maneuver's disturbance).

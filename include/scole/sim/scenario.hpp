@@ -66,6 +66,10 @@ struct SimulationConfig {
   double initial_mode_amplitude = 0;
   /// Times at which to export M, G, K_S, K_NS and F* of Eq. 50 (full order) as Matrix Market.
   std::vector<double> export_times;
+  /// Times at which to solve the frozen eigenvalue problem of the integrated first-order
+  /// equations (Tables 5-6), and how many modes to report (lowest first, rigid ones included).
+  std::vector<double> eigen_times;
+  int eigen_count = 12;
 };
 
 const char* ToString(SimulationConfig::Equations e);
