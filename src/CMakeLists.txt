@@ -25,7 +25,7 @@ scole_module(integrate SOURCES integrate/cvode_integrator.cpp
                   SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint)
 scole_module(model SOURCES model/spacecraft.cpp model/statics.cpp model/modes.cpp
              DEPS scole::fe)
-scole_module(dynamics SOURCES dynamics/inertia_integrals.cpp dynamics/flexible_body.cpp dynamics/nonlinear_free.cpp dynamics/nonlinear_lab.cpp dynamics/first_order.cpp
+scole_module(dynamics SOURCES dynamics/inertia_integrals.cpp dynamics/flexible_body.cpp dynamics/nonlinear_free.cpp dynamics/nonlinear_lab.cpp dynamics/linearize.cpp dynamics/first_order.cpp
              DEPS scole::model scole::integrate)
 scole_module(maneuver SOURCES maneuver/profile.cpp DEPS scole::core)
 scole_module(io SOURCES io/yaml_reader.cpp io/model_file.cpp io/json.cpp

@@ -37,7 +37,20 @@ NonlinearFree::NonlinearFree(const InertiaIntegrals& ii, NonlinearFreeOptions op
 
 NonlinearFree::~NonlinearFree() = default;
 
-bool NonlinearFree::Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> ydot) {
+void NonlinearFree::MassAndForces(double t, const Eigen::Ref<const Vec>& y, Mat& M, Vec& z) const {
+  Vec6 f6;
+  Forces(t, y, f6);
+  M.resize(6 + n_, 6 + n_);
+  M.topLeftCorner<6, 6>() = body_->RigidMass();
+  M.topRightCorner(6, n_) = body_->B();
+  M.bottomLeftCorner(n_, 6) = body_->B().transpose();
+  M.bottomRightCorner(n_, n_) = Mat(I_.M_A);
+  z.resize(6 + n_);
+  z.head<6>() = f6;
+  z.tail(n_) = fq_;
+}
+
+void NonlinearFree::Forces(double t, const Eigen::Ref<const Vec>& y, Vec6& f6) const {
   FlexibleBody& body = *body_;
   const auto q = y.segment(q_at(), n_);
   body.Configure(q);
@@ -50,7 +63,6 @@ bool NonlinearFree::Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec
   loads_.q.setZero();
   if (opt_.loads) opt_.loads(t, y, loads_);
 
-  Vec6 f6;
   f6.head<3>() = loads_.force;
   f6.tail<3>() = loads_.moment;
   fq_ = loads_.q;
@@ -78,6 +90,15 @@ bool NonlinearFree::Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec
       }
   }
   body.AddInertialForces(V, w, qd, f6, fq_);
+}
+
+bool NonlinearFree::Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> ydot) {
+  Vec6 f6;
+  Forces(t, y, f6);
+  FlexibleBody& body = *body_;
+  const Mat3 Rq = Rot(y);
+  const Vec3 V = y.segment<3>(V_at()), w = y.segment<3>(w_at());
+  const auto qd = y.segment(qd_at(), n_);
 
   // Solve [A B; B^T M_A] [a; q''] = [f6; fq] by the Schur complement on M_A (constant).
   const Mat& B = body.B();

@@ -143,7 +143,7 @@ NonlinearLab::NonlinearLab(const LabModel& model, NonlinearLabOptions options)
 
 NonlinearLab::~NonlinearLab() = default;
 
-bool NonlinearLab::Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> ydot) {
+void NonlinearLab::AssembleSystem(double t, const Eigen::Ref<const Vec>& y) {
   const InertiaIntegrals& I = L_.body;
   FlexibleBody& body = *body_;
   const auto eta = y.segment(eta_at(), ne_), etad = y.segment(etad_at(), ne_);
@@ -194,6 +194,18 @@ bool NonlinearLab::Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec>
   z_.segment<3>(ne_) = f6.tail<3>() + body.S().cross(wxV);
   z_.tail(n_) = fq_;
   z_.tail(n_).noalias() += I.Phi_bar.transpose() * wxV;
+}
+
+void NonlinearLab::MassAndForces(double t, const Eigen::Ref<const Vec>& y, Mat& M, Vec& z) {
+  AssembleSystem(t, y);
+  M = Mt_;
+  z = z_;
+}
+
+bool NonlinearLab::Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> ydot) {
+  AssembleSystem(t, y);
+  const auto etad = y.segment(etad_at(), ne_), qd = y.segment(qd_at(), n_);
+  const Vec3 w = y.segment<3>(w_at());
   ldlt_.compute(Mt_);
   if (ldlt_.info() != Eigen::Success) return false;
   ldlt_.solveInPlace(z_);
@@ -213,8 +225,7 @@ bool NonlinearLab::Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec>
 }
 
 Mat NonlinearLab::MassMatrix(const Vec& y) {
-  Vec yd(size());
-  Rhs(0, y, yd);  // assembles Mt_ for this state
+  AssembleSystem(0, y);
   return Mt_;
 }
 

@@ -48,6 +48,10 @@ class NonlinearFree : public integrate::OdeSystem {
   int w_at() const { return 10 + n_; }
   int qd_at() const { return 13 + n_; }
 
+  /// The generalized mass matrix M(q) of the accelerations (V', w', q'') and the right side z
+  /// (loads, gravity, elastic and inertial forces) at state y: M a = z. What Rhs solves.
+  void MassAndForces(double t, const Eigen::Ref<const Vec>& y, Mat& M, Vec& z) const;
+
   /// Kinetic + strain (+ gravitational) energy.
   double Energy(const Vec& y) const;
   /// Angular momentum about the inertial origin, inertial frame.
@@ -66,9 +70,11 @@ class NonlinearFree : public integrate::OdeSystem {
   Mat C_damp_;          // appendage damping matrix (n x n) or empty
   // Workspace (mutable: filled by the public const functions too).
   mutable std::unique_ptr<FlexibleBody> body_;
+  // Fills body_ for y and the right sides: f6 (rigid rows) and fq_ (elastic rows).
+  void Forces(double t, const Eigen::Ref<const Vec>& y, Eigen::Matrix<double, 6, 1>& f6) const;
   mutable Mat X_;       // n x 6: M_A^{-1} B^T
   mutable Vec fq_, tmp_;
-  Loads loads_;
+  mutable Loads loads_;
 };
 
 /// Builds the initial state from position, attitude, rates and elastic state.

@@ -87,6 +87,9 @@ class NonlinearLab : public integrate::OdeSystem {
   /// The mass matrix of the accelerations (eta'', omega', q'') at state y (the system the right
   /// side solves; symmetric positive definite).
   Mat MassMatrix(const Vec& y);
+  /// The mass matrix and the right side z (loads, gravity, elastic and inertial forces) of the
+  /// accelerations (eta'', w', q'') at state y: M a = z. What Rhs solves.
+  void MassAndForces(double t, const Eigen::Ref<const Vec>& y, Mat& M, Vec& z);
   /// Position of B relative to its hanging position, inertial frame.
   Vec3 JointDisplacement(const Vec& y) const;
 
@@ -98,6 +101,7 @@ class NonlinearLab : public integrate::OdeSystem {
   Mat C_damp_;   // appendage damping (n x n) or empty
   Vec f_pre_C_, f_pre_A_;  // K_pre x_0
   mutable std::unique_ptr<FlexibleBody> body_;
+  void AssembleSystem(double t, const Eigen::Ref<const Vec>& y);  // fills Mt_ and z_
   // Workspace.
   Mat Mt_;
   Eigen::LDLT<Mat> ldlt_;

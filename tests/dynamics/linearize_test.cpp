@@ -1,0 +1,150 @@
+// The first-order equations by exact linearisation of the nonlinear ones (linearize.hpp):
+// free space against the hand-derived FirstOrderFree, orbit against gravity-gradient
+// libration, the laboratory against the hand-derived linearised stiffness.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <numbers>
+
+#include "scole/dynamics/first_order.hpp"
+#include "scole/dynamics/linearize.hpp"
+#include "scole/model/statics.hpp"
+#include "scole/sim/scenario.hpp"
+#include "test_models.hpp"
+
+namespace scole::dynamics {
+namespace {
+
+double MaxAbs(const Mat& A) { return A.cwiseAbs().maxCoeff(); }
+
+RigidReference Maneuvering() {
+  RigidReference r;
+  r.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Vec3(1, -2, 0.5).normalized()));
+  r.w = Vec3(0.3, -0.5, 0.8);
+  r.dw = Vec3(0.4, 0.1, -0.2);
+  r.V = Vec3(0.1, 0.2, -0.3);
+  r.dV = Vec3(-0.05, 0.02, 0.1);
+  return r;
+}
+
+TEST(Linearize, FreeSpaceReproducesTheHandDerivedFirstOrderEquations) {
+  const model::Spacecraft sc = model::Spacecraft::Build(testing::FlexibleArms(3), {false, 0.0});
+  const InertiaIntegrals ii = ComputeInertiaIntegrals(sc);
+  NonlinearFree sys(ii, {});
+  const RigidReference r = Maneuvering();
+  const LinearizedMatrices L = Linearize(sys, r);
+  const FirstOrderFree fo(ii, Stiffening::kConventional);
+  ReferenceMotion m;
+  m.V = r.V;
+  m.dV = r.dV;
+  m.w = r.w;
+  m.dw = r.dw;
+  const FirstOrderFree::Matrices A = fo.Assemble(m);
+  Vec F(fo.dof());
+  fo.Forcing(m, F);
+  // M: the same matrix (no differencing). G, K, F*: central differences with steps 1e-5 of
+  // equations at most cubic in the perturbation: ~1e-9 of each matrix's largest entry.
+  EXPECT_LT(MaxAbs(L.M - A.M), 1e-12 * MaxAbs(A.M));
+  EXPECT_LT(MaxAbs(L.G - A.G), 1e-8 * MaxAbs(A.G));
+  const Mat K = A.K_S + A.K_NS, KL = L.K_S + L.K_NS;
+  EXPECT_LT(MaxAbs(KL - K), 1e-8 * MaxAbs(K));
+  // The omega-dependent part alone (K minus K_A), against its own size.
+  Mat dK = K;
+  dK.bottomRightCorner(ii.n, ii.n) -= Mat(ii.K_A);
+  Mat dKL = KL;
+  dKL.bottomRightCorner(ii.n, ii.n) -= Mat(ii.K_A);
+  EXPECT_LT(MaxAbs(dKL - dK), 1e-6 * MaxAbs(dK));
+  EXPECT_LT((L.F - F).cwiseAbs().maxCoeff(), 1e-8 * F.cwiseAbs().maxCoeff());
+  // The zero-order resultants of Eq. 44 for this motion.
+  const Vec3 p0 = ii.m * r.V + r.w.cross(ii.S0), h0 = ii.S0.cross(r.V) + ii.I0 * r.w;
+  EXPECT_LT((L.force - (ii.m * r.dV - ii.S0.cross(r.dw) + r.w.cross(p0))).norm(), 1e-10 * L.force.norm());
+  EXPECT_LT((L.moment - (ii.S0.cross(r.dV) + ii.I0 * r.dw + r.w.cross(h0) + r.V.cross(p0))).norm(),
+            1e-10 * L.moment.norm());
+}
+
+TEST(Linearize, OrbitGivesTheGravityGradientPitchLibrationAndHillsEquations) {
+  // A rigid body on a circular orbit, held in the local vertical/local horizontal frame
+  // (x0 along the velocity, z0 to the Earth, y0 against the orbit normal): its frozen
+  // eigenvalues hold the pitch libration n sqrt(3 (I_x - I_z) / I_y) and the relative-orbit
+  // (Hill-Clohessy-Wiltshire) frequencies n (in plane and out of plane).
+  const Vec3 I(6.0, 8.0, 3.0);
+  const model::ModelSpec spec = testing::RigidBody(I, 50.0);
+  const model::Spacecraft sc = model::Spacecraft::Build(spec, {false, 0.0});
+  const InertiaIntegrals ii = ComputeInertiaIntegrals(sc);
+  NonlinearFreeOptions opt;
+  opt.earth_gm = spec.units.earth_gm;
+  NonlinearFree sys(ii, opt);
+  const double r0 = spec.units.earth_radius + 400e3, n = std::sqrt(opt.earth_gm / (r0 * r0 * r0));
+  RigidReference ref;
+  Mat3 C;  // body -> inertial at perigee (R along X, velocity along Y)
+  C.col(0) = Vec3::UnitY();
+  C.col(2) = -Vec3::UnitX();
+  C.col(1) = C.col(2).cross(C.col(0));
+  ref.attitude = Eigen::Quaterniond(C);
+  ref.R = Vec3(r0, 0, 0);
+  ref.w = Vec3(0, -n, 0);
+  ref.V = C.transpose() * Vec3(0, n * r0, 0);    // (n r0, 0, 0)
+  ref.dV = Vec3::Zero();                          // |V| constant, turning with the frame
+  const LinearizedMatrices L = Linearize(sys, ref);
+  // The rigid reference needs no resultant beyond gravity (round-off of GM m / r^2 ~ 500 N).
+  EXPECT_LT(L.force.norm(), 1e-9 * ii.m * opt.earth_gm / (r0 * r0));
+  EXPECT_LT(L.moment.norm(), 1e-9);
+  const ModalEigenvalues ev = FrozenEigenvalues(L.M, L.G, L.K_S + L.K_NS, 6);
+  const double pitch = n * std::sqrt(3 * (I.x() - I.z()) / I.y()) / (2 * std::numbers::pi);
+  const double fn = n / (2 * std::numbers::pi);
+  int found_pitch = 0, found_n = 0;
+  for (int i = 0; i < ev.frequencies_hz.size(); ++i) {
+    // 1e-6: differencing of a field 1e7 times the gravity-gradient terms.
+    if (std::abs(ev.frequencies_hz[i] / pitch - 1) < 1e-6) ++found_pitch;
+    if (std::abs(ev.frequencies_hz[i] / fn - 1) < 1e-6) ++found_n;
+    EXPECT_LT(std::abs(ev.real_parts[i]), 1e-6 * n) << "mode " << i;  // stable, conservative
+  }
+  EXPECT_EQ(found_pitch, 1);
+  EXPECT_EQ(found_n, 2);  // in-plane and out-of-plane relative orbits
+}
+
+TEST(Linearize, LaboratoryAtRestGivesTheHandDerivedStiffness) {
+  const sim::Scenario s = sim::LoadScenario(std::string(SCOLE_SOURCE_DIR) + "/data/configs/scole-lab.yaml");
+  const model::Spacecraft sc = model::Spacecraft::Build(s.model, {true, s.environment.gravity});
+  const model::GravityEquilibrium eq = model::SolveGravityEquilibrium(sc, s.environment.gravity);
+  const LabModel lm = BuildLabModel(sc, eq);
+  NonlinearLab sys(lm, {});
+  const LinearizedMatrices L = Linearize(sys, RigidReference{});
+  const Mat K_lin = Mat(model::LinearizedStiffness(sc, eq));
+  // As in nonlinear_lab_test (there with steps 1e-4): 1e-6 of the largest entry here, the
+  // steps being 1e-5 (round-off grows as 1/step).
+  EXPECT_LT(MaxAbs(L.K_S + L.K_NS - K_lin), 1e-6 * MaxAbs(K_lin));
+  EXPECT_LT(MaxAbs(L.G), 1e-6);            // at rest: no gyroscopic terms
+  EXPECT_LT(L.F.cwiseAbs().maxCoeff(), 1e-6 * 770.0);  // and no forcing (the hanging state)
+  // During a slew about B: M symmetric positive definite, G skew-symmetric.
+  RigidReference slew;
+  slew.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Vec3::UnitZ()));
+  slew.w = Vec3(0, 0, 0.2);
+  slew.dw = Vec3(0, 0, 0.1);
+  const LabModel lr = BuildLabModel(sc, eq, {8, 4});
+  NonlinearLab red(lr, {});
+  const LinearizedMatrices S = Linearize(red, slew);
+  EXPECT_GT(Eigen::SelfAdjointEigenSolver<Mat>(S.M).eigenvalues().minCoeff(), 0);
+  // The cable's coordinates are inertial and the body turns, so M(t) changes with the
+  // attitude (the eta-beta and eta-q blocks carry C_0 psi_B): d/dt (M x') puts M' into the
+  // velocity terms, and G = M' + (skew gyroscopic part). Checked: G + G^T = 2 M', with M' by
+  // differencing the reference in time (1e-8 of |G|: the two differencing errors).
+  const double dt = 1e-4;
+  RigidReference ahead = slew, behind = slew;
+  ahead.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(0.3 + 0.2 * dt, Vec3::UnitZ()));
+  behind.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(0.3 - 0.2 * dt, Vec3::UnitZ()));
+  const Mat Mdot = (Linearize(red, ahead).M - Linearize(red, behind).M) / (2 * dt);
+  EXPECT_GT(MaxAbs(Mdot), 1e-3 * MaxAbs(S.G));
+  EXPECT_LT(MaxAbs(S.G + S.G.transpose() - 2 * Mdot), 1e-8 * MaxAbs(S.G));
+  EXPECT_GT(S.F.cwiseAbs().maxCoeff(), 0);  // the slew loads the appendage and the cable
+  // The zero-order moment about B (Eq. 47): I(q_0) w' + w x I(q_0) w - s x g; for a turn about
+  // the vertical its z component is the sagged structure's I_zz w' (gyroscopic and gravity
+  // terms have no z part), 0.1 % off the undeformed I_B,zz: the sag of the 130-ft mast.
+  const double Izz = S.M(lr.M_C.rows() + 2, lr.M_C.rows() + 2);
+  EXPECT_NEAR(S.moment.z(), Izz * 0.1, 1e-9 * Izz * 0.1);
+  EXPECT_NEAR(Izz, lr.body.I0(2, 2), 2e-3 * lr.body.I0(2, 2));
+}
+
+}  // namespace
+}  // namespace scole::dynamics
