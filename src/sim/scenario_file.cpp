@@ -180,8 +180,9 @@ Scenario LoadScenario(const std::string& path) {
       ev.ExpectSequence();
       for (std::size_t i = 0; i < ev.size(); ++i) c.eigen_times.push_back(ev.At(i).Positive(true));
       if (c.eigen_times.size() > 200) ev.Fail("too many times", std::to_string(ev.size()), "at most 200");
-      if (c.equations == SimulationConfig::Equations::kNonlinear)
-        ev.Fail("eigenvalues are those of the first-order equations", "", "equations: first_order or quasi_modal");
+      if (c.equations == SimulationConfig::Equations::kNonlinear && s.environment.type == EnvironmentType::kSpace)
+        ev.Fail("eigenvalues are those of the first-order equations", "",
+                "equations: first_order or quasi_modal (in orbit and the laboratory: linearised from the nonlinear ones)");
     }
     c.eigen_count = r.Get("eigen_count", c.eigen_count);
     if (c.eigen_count < 1 || c.eigen_count > 500)
@@ -190,9 +191,7 @@ Scenario LoadScenario(const std::string& path) {
       (r.Has("equations") ? r["equations"] : r).Fail(std::string("the first-order equations run in free space for now (in ") +
                               ToString(s.environment.type) + ", the nonlinear ones do)",
                           ToString(c.equations), "equations: nonlinear, or environment.type: space");
-    if (s.environment.type != EnvironmentType::kSpace && !c.export_times.empty())
-      r["export_matrices_at"].Fail("the matrices of Eq. 50 are exported in free space only for now",
-                                   "", "remove the key, or environment.type: space");
+
     s.simulation = c;
   }
   if (root.Has("maneuver")) {

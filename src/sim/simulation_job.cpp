@@ -12,6 +12,7 @@
 
 #include "scole/dynamics/first_order.hpp"
 #include "scole/dynamics/nonlinear_free.hpp"
+#include "scole/dynamics/linearize.hpp"
 #include "scole/dynamics/nonlinear_lab.hpp"
 #include "scole/model/statics.hpp"
 #include "scole/maneuver/profile.hpp"
@@ -129,18 +130,106 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
   io::Json eigen_json;            // eigen_history (first-order runs with eigenvalues_at)
   std::ostringstream eigen_csv;
   double lvlh_angle = 0;  // orbit: largest angle between the body and the LVLH frame [rad]
+  std::vector<std::pair<std::string, std::string>> exported;  // matrices-*.mtx
+  // Frozen eigenvalues at c.eigen_times from the matrices at each time (Tables 5-6).
+  auto eigen_history = [&](const std::function<void(double, Mat&, Mat&, Mat&)>& matrices, int ndof) {
+    const int nt = static_cast<int>(c.eigen_times.size());
+    Mat re = Mat::Constant(nt, c.eigen_count, std::numeric_limits<double>::quiet_NaN()), fr = re;
+    Mat M, G, K;
+    for (int it = 0; it < nt; ++it) {
+      const double t = c.eigen_times[it];
+      matrices(t, M, G, K);
+      const dynamics::ModalEigenvalues ev = dynamics::FrozenEigenvalues(M, G, K, c.eigen_count);
+      re.row(it).head(ev.real_parts.size()) = ev.real_parts.transpose();
+      fr.row(it).head(ev.frequencies_hz.size()) = ev.frequencies_hz.transpose();
+      eigen_csv << Fmt("%.6g", t);
+      for (int i = 0; i < ev.real_parts.size(); ++i)
+        eigen_csv << "," << Fmt("%.9g", ev.real_parts[i]) << "," << Fmt("%.9g", ev.frequencies_hz[i]);
+      eigen_csv << "\n";
+    }
+    eigen_json["times"] = c.eigen_times;
+    eigen_json["real_parts"] = re;
+    eigen_json["frequencies_hz"] = fr;
+    eigen_json["equations"] = ToString(c.equations);
+    eigen_json["dof"] = ndof;
+  };
+  // Matrix Market files of Eq. 50 at time t.
+  auto export_matrices = [&](double t, const Mat& M, const Mat& G, const Mat& KS, const Mat& KNS, const Vec& F,
+                             const std::string& what_eq) {
+    const std::string tag = "matrices-t" + Fmt("%.4f", t) + "-";
+    const std::string what = " of " + what_eq + " at t = " + Fmt("%.6g", t) + " s, " + s.model.units.name;
+    exported.emplace_back(tag + "M.mtx", MatrixMarket(M, "M" + what));
+    exported.emplace_back(tag + "G.mtx", MatrixMarket(G, "G" + what));
+    exported.emplace_back(tag + "K_S.mtx", MatrixMarket(KS, "K_S" + what));
+    exported.emplace_back(tag + "K_NS.mtx", MatrixMarket(KNS, "K_NS" + what));
+    exported.emplace_back(tag + "F.mtx", MatrixMarket(F, "F* (maneuver forcing)" + what));
+  };
+  // The nonlinear equations linearised along the rigid reference (linearize.hpp): exports and
+  // eigenvalues in orbit and in the laboratory.
+  auto linearized_outputs = [&](const std::function<dynamics::LinearizedMatrices(double)>& at,
+                                const std::string& what_eq) {
+    for (double t : c.export_times) {
+      const dynamics::LinearizedMatrices L = at(t);
+      export_matrices(t, L.M, L.G, L.K_S, L.K_NS, L.F, what_eq);
+    }
+    if (!c.eigen_times.empty())
+      eigen_history(
+          [&](double t, Mat& M, Mat& G, Mat& K) {
+            const dynamics::LinearizedMatrices L = at(t);
+            M = L.M;
+            G = L.G;
+            K = L.K_S + L.K_NS;
+          },
+          0);
+  };
   if (nonlinear && lab) {
     const model::GravityEquilibrium eqm = model::SolveGravityEquilibrium(sc, s.environment.gravity);
     const dynamics::LabModel L = dynamics::BuildLabModel(sc, eqm, {c.modes, c.cable_modes});
     dynamics::NonlinearLabOptions opt;
     opt.damping_ratio = c.damping_ratio;
+    // The reference: the article turning about B, attitude exp(theta e).
+    auto lab_reference = [&ref](double t) {
+      const maneuver::AxisState a = ref.At(t);
+      dynamics::RigidReference r;
+      r.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(a.angle, ref.e));
+      r.w = a.rate * ref.e;
+      r.dw = a.accel * ref.e;
+      return r;
+    };
+    // Shuttle-only actuation in the laboratory: the moment that makes the rigid reference exact
+    // for the hanging (sagged) structure (Eq. 47: inertia, gyroscopic and gravity terms), from
+    // the linearisation's zero-order resultant, tabulated on the output grid and interpolated.
+    dynamics::NonlinearLab bare(L, {});
+    std::vector<double> mt;
+    std::vector<Vec3> mm;
     if (ref.profile) {
-      auto f = zero_order(L.body);
-      opt.loads = [f](double t, const Eigen::Ref<const Vec>& y, dynamics::Loads& l) {
-        f(t, y, l);
-        l.force.setZero();  // the joint carries the force; the actuators give the moment
+      const Vec y_rest = bare.Equilibrium();
+      for (int i = 0; i <= 4 * steps; ++i) {
+        const double t = t_end * i / (4 * steps);
+        const dynamics::RigidReference r = lab_reference(t);
+        Vec y = y_rest;
+        y[bare.quat_at()] = r.attitude.w();
+        y[bare.quat_at() + 1] = r.attitude.x();
+        y[bare.quat_at() + 2] = r.attitude.y();
+        y[bare.quat_at() + 3] = r.attitude.z();
+        y.segment<3>(bare.w_at()) = r.w;
+        Mat M;
+        Vec z;
+        bare.MassAndForces(t, y, M, z);
+        const int ne = bare.n_eta();
+        mt.push_back(t);
+        mm.push_back(M.block(ne, ne, 3, 3) * r.dw - z.segment<3>(ne));
+      }
+      opt.loads = [&mt, &mm](double t, const Eigen::Ref<const Vec>&, dynamics::Loads& l) {
+        const double u = std::clamp(t, mt.front(), mt.back());
+        const auto it = std::upper_bound(mt.begin(), mt.end(), u);
+        const std::size_t k = std::min<std::size_t>(std::max<std::ptrdiff_t>(it - mt.begin(), 1), mt.size() - 1);
+        const double s = (u - mt[k - 1]) / (mt[k] - mt[k - 1]);
+        l.moment = (1 - s) * mm[k - 1] + s * mm[k];
       };
     }
+    linearized_outputs([&](double t) { return dynamics::Linearize(bare, lab_reference(t)); },
+                       "Eq. 52 (linearised from Eq. 32), x = [eta | beta | q]");
     dynamics::NonlinearLab sys(L, opt);
     setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     dof = sys.n_eta() + 3 + sys.n();
@@ -192,6 +281,53 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
       orbit_report = "orbit: perigee altitude " + Fmt("%.6g", s.environment.altitude) + " " + s.model.units.length +
                      ", e = " + Fmt("%.4g", e) + ", period " + Fmt("%.2f", period) + " s\n";
     }
+    if (orbit && (!c.export_times.empty() || !c.eigen_times.empty())) {
+      // The rigid reference: O on the Keplerian orbit through the initial state (perigee at
+      // t = 0), the body on the LVLH (or inertial) frame turned by the maneuver theta(t) e.
+      const double GM = s.model.units.earth_gm, e = s.environment.eccentricity;
+      const double rp = s.model.units.earth_radius + s.environment.altitude, a_orb = rp / (1 - e);
+      const double p_orb = a_orb * (1 - e * e), n_mean = std::sqrt(GM / (a_orb * a_orb * a_orb)),
+                   h = std::sqrt(GM * p_orb);
+      const bool lvlh = s.environment.attitude == "lvlh";
+      auto orbit_reference = [=, &ref](double t) {
+        double E = n_mean * t;  // Kepler's equation by Newton
+        for (int it = 0; it < 50; ++it) {
+          const double dE = (E - e * std::sin(E) - n_mean * t) / (1 - e * std::cos(E));
+          E -= dE;
+          if (std::abs(dE) < 1e-15) break;
+        }
+        const double nu = 2 * std::atan2(std::sqrt(1 + e) * std::sin(E / 2), std::sqrt(1 - e) * std::cos(E / 2));
+        const double r = p_orb / (1 + e * std::cos(nu)), vr = std::sqrt(GM / p_orb);
+        const Vec3 R(r * std::cos(nu), r * std::sin(nu), 0), Rd(-vr * std::sin(nu), vr * (e + std::cos(nu)), 0);
+        const Vec3 Rdd = -GM * R / (r * r * r);
+        const double rdot = vr * e * std::sin(nu), wo = h / (r * r), dwo = -2 * h * rdot / (r * r * r);
+        Mat3 Cl = Mat3::Identity();  // LVLH -> inertial: x along the local horizontal, z down
+        Vec3 wl = Vec3::Zero(), dwl = Vec3::Zero();
+        if (lvlh) {
+          Cl.col(2) = -R.normalized();
+          Cl.col(1) = -Vec3::UnitZ();
+          Cl.col(0) = Cl.col(1).cross(Cl.col(2));
+          wl = Vec3(0, -wo, 0);
+          dwl = Vec3(0, -dwo, 0);
+        }
+        const maneuver::AxisState m = ref.At(t);
+        const Mat3 Rm = Eigen::AngleAxisd(m.angle, ref.e).toRotationMatrix();
+        dynamics::RigidReference out;
+        out.attitude = Eigen::Quaterniond(Cl * Rm);
+        out.R = R;
+        const Mat3 Cbi = (Cl * Rm).transpose();
+        out.w = Rm.transpose() * wl + m.rate * ref.e;
+        out.dw = Rm.transpose() * dwl - (m.rate * ref.e).cross(Rm.transpose() * wl) + m.accel * ref.e;
+        out.V = Cbi * Rd;
+        out.dV = Cbi * Rdd - out.w.cross(out.V);
+        return out;
+      };
+      dynamics::NonlinearFreeOptions bare_opt;
+      bare_opt.earth_gm = GM;
+      auto bare = std::make_shared<dynamics::NonlinearFree>(iin, bare_opt);
+      linearized_outputs([&](double t) { return dynamics::Linearize(*bare, orbit_reference(t)); },
+                         "Eq. 50 with the orbit's gravity terms (linearised from Eq. 18), x = [R_1 | beta | q]");
+    }
     const Vec y0 = dynamics::MakeFreeState(sys, R0, att, q0, V0, w0, Vec());
     const double E0 = sys.Energy(y0);
     const Vec3 H0 = sys.AngularMomentum(y0);
@@ -237,28 +373,14 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
     if (!c.eigen_times.empty()) {
       // Frozen eigenvalues of the integrated equations at the requested instants (Tables 5-6).
       const auto* sa = static_cast<const dynamics::SingleAxisLinear*>(eq.get());
-      Mat G, K;
-      io::Json& je = eigen_json;
-      je["times"] = c.eigen_times;
-      const int nt = static_cast<int>(c.eigen_times.size());
-      Mat re = Mat::Constant(nt, c.eigen_count, std::numeric_limits<double>::quiet_NaN()), fr = re;
-      for (int it = 0; it < nt; ++it) {
-        const double t = c.eigen_times[it];
-        dynamics::ReferenceMotion r;
-        ref.Motion(t, r);
-        sa->Matrices(r, G, K);
-        const dynamics::ModalEigenvalues ev = dynamics::FrozenEigenvalues(sa->M(), G, K, c.eigen_count);
-        re.row(it).head(ev.real_parts.size()) = ev.real_parts.transpose();
-        fr.row(it).head(ev.frequencies_hz.size()) = ev.frequencies_hz.transpose();
-        eigen_csv << Fmt("%.6g", t);
-        for (int i = 0; i < ev.real_parts.size(); ++i)
-          eigen_csv << "," << Fmt("%.9g", ev.real_parts[i]) << "," << Fmt("%.9g", ev.frequencies_hz[i]);
-        eigen_csv << "\n";
-      }
-      je["real_parts"] = re;
-      je["frequencies_hz"] = fr;
-      je["equations"] = ToString(c.equations);
-      je["dof"] = eq->dof();
+      eigen_history(
+          [&](double t, Mat& M, Mat& G, Mat& K) {
+            dynamics::ReferenceMotion r;
+            ref.Motion(t, r);
+            M = sa->M();
+            sa->Matrices(r, G, K);
+          },
+          eq->dof());
     }
     dynamics::FirstOrderOde ode(*eq, [&](double t, dynamics::ReferenceMotion& r) { ref.Motion(t, r); }, true);
     setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -339,7 +461,7 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
   rep << orbit_report;
   rep << "vibration energy: final " << Fmt("%.6g", e_final) << ", peak " << Fmt("%.6g", e_peak) << " ["
       << s.model.units.force << " " << s.model.units.length << "]\n";
-  if (!c.export_times.empty()) {
+  if (!c.export_times.empty() && s.environment.type == EnvironmentType::kSpace) {
     // Eq. 50 at each export time, full order: x = [R_1 | beta | q] (body frame, units of the model).
     const dynamics::FirstOrderFree full(ii, stiff);
     for (double t : c.export_times) {
@@ -348,14 +470,11 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
       const auto mats = full.Assemble(r);
       Vec F(full.dof());
       full.Forcing(r, F);
-      const std::string tag = "matrices-t" + Fmt("%.4f", t) + "-";
-      const std::string what = " of Eq. 50 at t = " + Fmt("%.6g", t) + " s, x = [R_1 | beta | q], " + s.model.units.name;
-      out.matrices.emplace_back(tag + "M.mtx", MatrixMarket(mats.M, "M" + what));
-      out.matrices.emplace_back(tag + "G.mtx", MatrixMarket(mats.G, "G" + what));
-      out.matrices.emplace_back(tag + "K_S.mtx", MatrixMarket(mats.K_S, "K_S" + what));
-      out.matrices.emplace_back(tag + "K_NS.mtx", MatrixMarket(mats.K_NS, "K_NS" + what));
-      out.matrices.emplace_back(tag + "F.mtx", MatrixMarket(F, "F* (maneuver disturbance)" + what));
+      export_matrices(t, mats.M, mats.G, mats.K_S, mats.K_NS, F, "Eq. 50, x = [R_1 | beta | q]");
     }
+  }
+  if (!exported.empty()) {
+    out.matrices = exported;
     j["simulation"]["exported_matrices"] = static_cast<int>(out.matrices.size());
   }
   if (!c.eigen_times.empty()) {
