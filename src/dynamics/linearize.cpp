@@ -1,6 +1,7 @@
 #include "scole/dynamics/linearize.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <functional>
 
 namespace scole::dynamics {
@@ -142,6 +143,44 @@ LinearizedMatrices Linearize(NonlinearLab& sys, const RigidReference& ref) {
   sys.MassAndForces(0, state(Vec::Zero(N), Vec::Zero(N)), M0, z0);
   out.moment = (M0 * p.accelerations(Vec::Zero(N), Vec::Zero(N)) - z0).segment<3>(ne);
   return out;
+}
+
+}  // namespace scole::dynamics
+
+namespace scole::dynamics {
+
+TabulatedLinear::TabulatedLinear(std::vector<double> times, const std::vector<LinearizedMatrices>& knots)
+    : n_(static_cast<int>(knots.front().M.rows())), t_(std::move(times)) {
+  for (const auto& k : knots) {
+    M_.push_back(k.M);
+    G_.push_back(k.G);
+    K_.push_back(k.K_S + k.K_NS);
+    F_.push_back(k.F);
+  }
+  Mi_ = Mat::Zero(n_, n_);
+  Gi_ = Mat::Zero(n_, n_);
+  Ki_ = Mat::Zero(n_, n_);
+  Fi_ = Vec::Zero(n_);
+  llt_ = Eigen::LLT<Mat>(n_);
+}
+
+bool TabulatedLinear::Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> ydot) {
+  const double u = std::clamp(t, t_.front(), t_.back());
+  const auto it = std::upper_bound(t_.begin(), t_.end(), u);
+  const std::size_t k = std::clamp<std::size_t>(static_cast<std::size_t>(it - t_.begin()), 1, t_.size() - 1);
+  const double s = (u - t_[k - 1]) / (t_[k] - t_[k - 1]), r = 1 - s;
+  Mi_ = r * M_[k - 1] + s * M_[k];
+  Gi_ = r * G_[k - 1] + s * G_[k];
+  Ki_ = r * K_[k - 1] + s * K_[k];
+  Fi_ = r * F_[k - 1] + s * F_[k];
+  Fi_.noalias() -= Gi_ * y.tail(n_);
+  Fi_.noalias() -= Ki_ * y.head(n_);
+  llt_.compute(Mi_);
+  if (llt_.info() != Eigen::Success) return false;
+  llt_.solveInPlace(Fi_);
+  ydot.head(n_) = y.tail(n_);
+  ydot.tail(n_) = Fi_;
+  return true;
 }
 
 }  // namespace scole::dynamics

@@ -187,10 +187,12 @@ Scenario LoadScenario(const std::string& path) {
     c.eigen_count = r.Get("eigen_count", c.eigen_count);
     if (c.eigen_count < 1 || c.eigen_count > 500)
       r["eigen_count"].Fail("out of range", std::to_string(c.eigen_count), "1 to 500");
-    if (s.environment.type != EnvironmentType::kSpace && c.equations != SimulationConfig::Equations::kNonlinear)
-      (r.Has("equations") ? r["equations"] : r).Fail(std::string("the first-order equations run in free space for now (in ") +
-                              ToString(s.environment.type) + ", the nonlinear ones do)",
-                          ToString(c.equations), "equations: nonlinear, or environment.type: space");
+    if (s.environment.type != EnvironmentType::kSpace && c.equations == SimulationConfig::Equations::kQuasiModal)
+      (r.Has("equations") ? r["equations"] : r)
+          .Fail(std::string("the quasi-modal form runs in free space (in ") + ToString(s.environment.type) +
+                    ", first_order integrates the linearised equations in the reduced coordinates of "
+                    "simulation.modes and cable_modes)",
+                ToString(c.equations), "equations: nonlinear or first_order, or environment.type: space");
 
     s.simulation = c;
   }

@@ -126,6 +126,60 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
       L.moment = in.S0.cross(r.dV) + in.I0 * r.dw + r.w.cross(h0) + r.V.cross(p0);
     };
   };
+  // The rigid references of the linearisations. Laboratory: the article turning about B,
+  // attitude exp(theta e).
+  auto lab_reference = [&ref](double t) {
+    const maneuver::AxisState a = ref.At(t);
+    dynamics::RigidReference r;
+    r.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(a.angle, ref.e));
+    r.w = a.rate * ref.e;
+    r.dw = a.accel * ref.e;
+    return r;
+  };
+  // Orbit: O on the Keplerian orbit through the initial state (perigee at t = 0), the body on
+  // the LVLH (or inertial) frame turned by the maneuver theta(t) e.
+  auto orbit_reference = [&]() {
+    // The rigid reference: O on the Keplerian orbit through the initial state (perigee at
+    // t = 0), the body on the LVLH (or inertial) frame turned by the maneuver theta(t) e.
+    const double GM = s.model.units.earth_gm, e = s.environment.eccentricity;
+    const double rp = s.model.units.earth_radius + s.environment.altitude, a_orb = rp / (1 - e);
+    const double p_orb = a_orb * (1 - e * e), n_mean = std::sqrt(GM / (a_orb * a_orb * a_orb)),
+                 h = std::sqrt(GM * p_orb);
+    const bool lvlh = s.environment.attitude == "lvlh";
+    return [=, &ref](double t) {
+      double E = n_mean * t;  // Kepler's equation by Newton
+      for (int it = 0; it < 50; ++it) {
+        const double step = (E - e * std::sin(E) - n_mean * t) / (1 - e * std::cos(E));
+        E -= step;
+        if (std::abs(step) < 1e-15) break;
+      }
+      const double nu = 2 * std::atan2(std::sqrt(1 + e) * std::sin(E / 2), std::sqrt(1 - e) * std::cos(E / 2));
+      const double r = p_orb / (1 + e * std::cos(nu)), vr = std::sqrt(GM / p_orb);
+      const Vec3 R(r * std::cos(nu), r * std::sin(nu), 0), Rd(-vr * std::sin(nu), vr * (e + std::cos(nu)), 0);
+      const Vec3 Rdd = -GM * R / (r * r * r);
+      const double rdot = vr * e * std::sin(nu), wo = h / (r * r), dwo = -2 * h * rdot / (r * r * r);
+      Mat3 Cl = Mat3::Identity();  // LVLH -> inertial: x along the local horizontal, z down
+      Vec3 wl = Vec3::Zero(), dwl = Vec3::Zero();
+      if (lvlh) {
+        Cl.col(2) = -R.normalized();
+        Cl.col(1) = -Vec3::UnitZ();
+        Cl.col(0) = Cl.col(1).cross(Cl.col(2));
+        wl = Vec3(0, -wo, 0);
+        dwl = Vec3(0, -dwo, 0);
+      }
+      const maneuver::AxisState man = ref.At(t);
+      const Mat3 Rm = Eigen::AngleAxisd(man.angle, ref.e).toRotationMatrix();
+      dynamics::RigidReference out;
+      out.attitude = Eigen::Quaterniond(Cl * Rm);
+      out.R = R;
+      const Mat3 Cbi = (Cl * Rm).transpose();
+      out.w = Rm.transpose() * wl + man.rate * ref.e;
+      out.dw = Rm.transpose() * dwl - (man.rate * ref.e).cross(Rm.transpose() * wl) + man.accel * ref.e;
+      out.V = Cbi * Rd;
+      out.dV = Cbi * Rdd - out.w.cross(out.V);
+      return out;
+    };
+  }();
   std::string orbit_report;
   io::Json eigen_json;            // eigen_history (first-order runs with eigenvalues_at)
   std::ostringstream eigen_csv;
@@ -187,15 +241,6 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
     const dynamics::LabModel L = dynamics::BuildLabModel(sc, eqm, {c.modes, c.cable_modes});
     dynamics::NonlinearLabOptions opt;
     opt.damping_ratio = c.damping_ratio;
-    // The reference: the article turning about B, attitude exp(theta e).
-    auto lab_reference = [&ref](double t) {
-      const maneuver::AxisState a = ref.At(t);
-      dynamics::RigidReference r;
-      r.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(a.angle, ref.e));
-      r.w = a.rate * ref.e;
-      r.dw = a.accel * ref.e;
-      return r;
-    };
     // Shuttle-only actuation in the laboratory: the moment that makes the rigid reference exact
     // for the hanging (sagged) structure (Eq. 47: inertia, gyroscopic and gravity terms), from
     // the linearisation's zero-order resultant, tabulated on the output grid and interpolated.
@@ -224,8 +269,8 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
         const double u = std::clamp(t, mt.front(), mt.back());
         const auto it = std::upper_bound(mt.begin(), mt.end(), u);
         const std::size_t k = std::min<std::size_t>(std::max<std::ptrdiff_t>(it - mt.begin(), 1), mt.size() - 1);
-        const double s = (u - mt[k - 1]) / (mt[k] - mt[k - 1]);
-        l.moment = (1 - s) * mm[k - 1] + s * mm[k];
+        const double frac = (u - mt[k - 1]) / (mt[k] - mt[k - 1]);
+        l.moment = (1 - frac) * mm[k - 1] + frac * mm[k];
       };
     }
     linearized_outputs([&](double t) { return dynamics::Linearize(bare, lab_reference(t)); },
@@ -282,48 +327,8 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
                      ", e = " + Fmt("%.4g", e) + ", period " + Fmt("%.2f", period) + " s\n";
     }
     if (orbit && (!c.export_times.empty() || !c.eigen_times.empty())) {
-      // The rigid reference: O on the Keplerian orbit through the initial state (perigee at
-      // t = 0), the body on the LVLH (or inertial) frame turned by the maneuver theta(t) e.
-      const double GM = s.model.units.earth_gm, e = s.environment.eccentricity;
-      const double rp = s.model.units.earth_radius + s.environment.altitude, a_orb = rp / (1 - e);
-      const double p_orb = a_orb * (1 - e * e), n_mean = std::sqrt(GM / (a_orb * a_orb * a_orb)),
-                   h = std::sqrt(GM * p_orb);
-      const bool lvlh = s.environment.attitude == "lvlh";
-      auto orbit_reference = [=, &ref](double t) {
-        double E = n_mean * t;  // Kepler's equation by Newton
-        for (int it = 0; it < 50; ++it) {
-          const double dE = (E - e * std::sin(E) - n_mean * t) / (1 - e * std::cos(E));
-          E -= dE;
-          if (std::abs(dE) < 1e-15) break;
-        }
-        const double nu = 2 * std::atan2(std::sqrt(1 + e) * std::sin(E / 2), std::sqrt(1 - e) * std::cos(E / 2));
-        const double r = p_orb / (1 + e * std::cos(nu)), vr = std::sqrt(GM / p_orb);
-        const Vec3 R(r * std::cos(nu), r * std::sin(nu), 0), Rd(-vr * std::sin(nu), vr * (e + std::cos(nu)), 0);
-        const Vec3 Rdd = -GM * R / (r * r * r);
-        const double rdot = vr * e * std::sin(nu), wo = h / (r * r), dwo = -2 * h * rdot / (r * r * r);
-        Mat3 Cl = Mat3::Identity();  // LVLH -> inertial: x along the local horizontal, z down
-        Vec3 wl = Vec3::Zero(), dwl = Vec3::Zero();
-        if (lvlh) {
-          Cl.col(2) = -R.normalized();
-          Cl.col(1) = -Vec3::UnitZ();
-          Cl.col(0) = Cl.col(1).cross(Cl.col(2));
-          wl = Vec3(0, -wo, 0);
-          dwl = Vec3(0, -dwo, 0);
-        }
-        const maneuver::AxisState m = ref.At(t);
-        const Mat3 Rm = Eigen::AngleAxisd(m.angle, ref.e).toRotationMatrix();
-        dynamics::RigidReference out;
-        out.attitude = Eigen::Quaterniond(Cl * Rm);
-        out.R = R;
-        const Mat3 Cbi = (Cl * Rm).transpose();
-        out.w = Rm.transpose() * wl + m.rate * ref.e;
-        out.dw = Rm.transpose() * dwl - (m.rate * ref.e).cross(Rm.transpose() * wl) + m.accel * ref.e;
-        out.V = Cbi * Rd;
-        out.dV = Cbi * Rdd - out.w.cross(out.V);
-        return out;
-      };
       dynamics::NonlinearFreeOptions bare_opt;
-      bare_opt.earth_gm = GM;
+      bare_opt.earth_gm = s.model.units.earth_gm;
       auto bare = std::make_shared<dynamics::NonlinearFree>(iin, bare_opt);
       linearized_outputs([&](double t) { return dynamics::Linearize(*bare, orbit_reference(t)); },
                          "Eq. 50 with the orbit's gravity terms (linearised from Eq. 18), x = [R_1 | beta | q]");
@@ -343,8 +348,8 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
         Cl.col(2) = -R.normalized();
         Cl.col(1) = -R.cross(Vi).normalized();
         Cl.col(0) = Cl.col(1).cross(Cl.col(2));
-        const double c = std::clamp(((Cl.transpose() * Cib).trace() - 1) / 2, -1.0, 1.0);
-        lvlh_angle = std::max(lvlh_angle, std::acos(c));
+        const double cos_angle = std::clamp(((Cl.transpose() * Cib).trace() - 1) / 2, -1.0, 1.0);
+        lvlh_angle = std::max(lvlh_angle, std::acos(cos_angle));
       }
       if (!ref.profile) {
         dE = std::max(dE, std::abs(E - E0) / std::abs(E0));
@@ -352,6 +357,65 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
       }
       row(t, sys.VibrationEnergy(y), E, H.norm());
     });
+    stats = cv.stats();
+  } else if (lab || orbit) {
+    // The first-order equations of the nonlinear ones (linearize.hpp), in the nonlinear model's
+    // reduced coordinates, tabulated along the rigid reference every half output step and
+    // integrated as a linear time-varying system (matrices interpolated linearly).
+    std::unique_ptr<dynamics::LabModel> L;
+    std::unique_ptr<dynamics::NonlinearLab> bare_lab;
+    std::unique_ptr<dynamics::InertiaIntegrals> iin;
+    std::unique_ptr<dynamics::NonlinearFree> bare_orbit;
+    std::function<dynamics::LinearizedMatrices(double)> at;
+    int q_at = 0, nq = 0;
+    Mat Kq, Mq;  // vibration energy of the appendage coordinates
+    if (lab) {
+      const model::GravityEquilibrium eqm = model::SolveGravityEquilibrium(sc, s.environment.gravity);
+      L = std::make_unique<dynamics::LabModel>(dynamics::BuildLabModel(sc, eqm, {c.modes, c.cable_modes}));
+      bare_lab = std::make_unique<dynamics::NonlinearLab>(*L, dynamics::NonlinearLabOptions{});
+      at = [&](double t) { return dynamics::Linearize(*bare_lab, lab_reference(t)); };
+      q_at = bare_lab->n_eta() + 3;
+      nq = bare_lab->n();
+      Kq = Mat(L->body.K_A) + L->K_A_pre;
+      Mq = Mat(L->body.M_A);
+    } else {
+      iin = std::make_unique<dynamics::InertiaIntegrals>(
+          c.modes > 0 ? dynamics::Project(ii, dynamics::ClampedAppendageModes(ii, c.modes)) : ii);
+      dynamics::NonlinearFreeOptions o;
+      o.earth_gm = s.model.units.earth_gm;
+      bare_orbit = std::make_unique<dynamics::NonlinearFree>(*iin, o);
+      at = [&](double t) { return dynamics::Linearize(*bare_orbit, orbit_reference(t)); };
+      q_at = 6;
+      nq = iin->n;
+      Kq = Mat(iin->K_A);
+      Mq = Mat(iin->M_A);
+    }
+    std::vector<double> knots;
+    std::vector<dynamics::LinearizedMatrices> tab;
+    for (int i = 0; i <= 2 * steps; ++i) {
+      knots.push_back(t_end * i / (2 * steps));
+      tab.push_back(at(knots.back()));
+    }
+    const std::string what = lab ? "Eq. 52 (linearised from Eq. 32), x = [eta | beta | q]"
+                                 : "Eq. 50 with the orbit's gravity terms (linearised from Eq. 18), x = [R_1 | beta | q]";
+    linearized_outputs(at, what);
+    dynamics::TabulatedLinear sys(knots, tab);
+    setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    const int N = sys.size() / 2;
+    dof = N;
+    Vec y0 = Vec::Zero(2 * N);
+    if (c.initial_mode_amplitude != 0) {  // the first clamped appendage mode, as the nonlinear runs
+      const Mat X1 = dynamics::ClampedAppendageModes(lab ? L->body : *iin, 1);
+      y0.segment(q_at, nq) = c.initial_mode_amplitude * X1.col(0);
+    }
+    y0.segment<3>(N + (lab ? q_at - 3 : 3)) = c.initial_angular_velocity;  // beta' (relative rate)
+    auto vibration = [&](const Vec& y) {
+      const auto q = y.segment(q_at, nq), qd = y.segment(N + q_at, nq);
+      return 0.5 * q.dot(Kq * q) + 0.5 * qd.dot(Mq * qd);
+    };
+    integrate::CvodeIntegrator cv(sys, co);
+    row(0, vibration(y0), 0, 0);
+    res = cv.Integrate(0, y0, times, [&](double t, const Vec& y) { row(t, vibration(y), 0, 0); });
     stats = cv.stats();
   } else {
     std::unique_ptr<dynamics::LinearizedEquations> eq;

@@ -148,3 +148,84 @@ TEST(Linearize, LaboratoryAtRestGivesTheHandDerivedStiffness) {
 
 }  // namespace
 }  // namespace scole::dynamics
+
+namespace scole::dynamics {
+namespace {
+
+// A smooth slew of the laboratory article about the vertical through B by `angle` in 2 s:
+// the nonlinear equations (with the zero-order moment that makes the rigid slew exact) against
+// the tabulated first-order equations. Returns max |q_nl - q_0 - q_fo| / max |q_fo| over 2.5 s.
+double LabSlewError(double angle) {
+  const sim::Scenario s = sim::LoadScenario(std::string(SCOLE_SOURCE_DIR) + "/data/configs/scole-lab.yaml");
+  const model::Spacecraft sc = model::Spacecraft::Build(s.model, {true, s.environment.gravity});
+  const model::GravityEquilibrium eq = model::SolveGravityEquilibrium(sc, s.environment.gravity);
+  const LabModel L = BuildLabModel(sc, eq, {4, 2});
+  NonlinearLab bare(L, {});
+  const double T = 2.0, pi = std::numbers::pi;
+  auto reference = [&](double t) {
+    const double u = std::min(t / T, 1.0);
+    RigidReference r;
+    const double th = angle * (u - std::sin(2 * pi * u) / (2 * pi));
+    r.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(th, Vec3::UnitZ()));
+    r.w = Vec3(0, 0, t < T ? angle / T * (1 - std::cos(2 * pi * u)) : 0.0);
+    r.dw = Vec3(0, 0, t < T ? angle / (T * T) * 2 * pi * std::sin(2 * pi * u) : 0.0);
+    return r;
+  };
+  const int ne = bare.n_eta(), n = bare.n(), N = ne + 3 + n;
+  NonlinearLabOptions opt;
+  Mat Mw;
+  Vec zw;
+  opt.loads = [&](double t, const Eigen::Ref<const Vec>&, Loads& l) {  // Eq. 47 along the reference
+    const RigidReference r = reference(t);
+    Vec y = bare.Equilibrium();
+    y[bare.quat_at()] = r.attitude.w();
+    y[bare.quat_at() + 1] = r.attitude.x();
+    y[bare.quat_at() + 2] = r.attitude.y();
+    y[bare.quat_at() + 3] = r.attitude.z();
+    y.segment<3>(bare.w_at()) = r.w;
+    bare.MassAndForces(t, y, Mw, zw);
+    l.moment = Mw.block(ne, ne, 3, 3) * r.dw - zw.segment<3>(ne);
+  };
+  NonlinearLab sys(L, opt);
+  std::vector<double> knots;
+  std::vector<LinearizedMatrices> tab;
+  for (int i = 0; i <= 500; ++i) {
+    knots.push_back(0.005 * i);
+    tab.push_back(Linearize(bare, reference(knots.back())));
+  }
+  TabulatedLinear fo(knots, tab);
+  integrate::CvodeOptions o;
+  o.method = integrate::Method::kBdf;
+  o.rtol = 1e-10;
+  o.atol = 1e-13;
+  std::vector<double> times;
+  for (int i = 1; i <= 50; ++i) times.push_back(0.05 * i);
+  std::vector<Vec> q_nl, q_fo;
+  integrate::CvodeIntegrator a(sys, o), b(fo, o);
+  EXPECT_TRUE(a.Integrate(0, sys.Equilibrium(), times, [&](double, const Vec& y) {
+                 q_nl.push_back(y.segment(sys.q_at(), n) - L.q0);
+               }).ok);
+  EXPECT_TRUE(b.Integrate(0, Vec::Zero(2 * N), times, [&](double, const Vec& y) { q_fo.push_back(y.segment(ne + 3, n)); }).ok);
+  double err = 0, scale = 0;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    err = std::max(err, (q_nl[i] - q_fo[i]).cwiseAbs().maxCoeff());
+    scale = std::max(scale, q_fo[i].cwiseAbs().maxCoeff());
+  }
+  return err / scale;
+}
+
+TEST(Linearize, LaboratorySlewFirstOrderAgreesWithTheNonlinearEquationsToSecondOrder) {
+  // The response is first order in the slew's size, the neglected terms at least second
+  // order: the relative error must fall at least in proportion to the angle (ratio >= 2 per
+  // halving; measured 3.7 and 2.6, faster). The floor is the linear interpolation of the
+  // matrices between knots 5 ms apart (~2e-5 of the response), so the angles are large:
+  // 69, 34, 17 degrees.
+  const double e1 = LabSlewError(1.2), e2 = LabSlewError(0.6), e3 = LabSlewError(0.3);
+  std::cout << "relative error for 1.2, 0.6, 0.3 rad: " << e1 << ", " << e2 << ", " << e3 << "\n";
+  EXPECT_GT(e1 / e2, 1.8);  // 10 % below 2: the floor's share at the smallest angle
+  EXPECT_GT(e2 / e3, 1.8);
+  EXPECT_LT(e1, 0.01);
+}
+
+}  // namespace
+}  // namespace scole::dynamics

@@ -14,7 +14,9 @@
 /// in orbit it adds the gravity-gradient terms (H-bar of Eq. 46a), in the laboratory the cable
 /// and gravity terms of Eq. 52. Accuracy: ~1e-8 relative (differencing), stated by the tests.
 /// The systems must be built without a loads callback (the resultants are computed here).
+#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
+#include <vector>
 
 #include "scole/dynamics/nonlinear_free.hpp"
 #include "scole/dynamics/nonlinear_lab.hpp"
@@ -38,5 +40,28 @@ struct LinearizedMatrices {
 
 LinearizedMatrices Linearize(NonlinearFree& sys, const RigidReference& ref);
 LinearizedMatrices Linearize(NonlinearLab& sys, const RigidReference& ref);
+
+}  // namespace scole::dynamics
+
+namespace scole::dynamics {
+
+/// The linearised equations tabulated along the maneuver and integrated as a linear
+/// time-varying system, M(t) x'' + G(t) x' + K(t) x = F*(t), matrices interpolated linearly
+/// between the knots (M varies in the laboratory: the cable's coordinates are inertial). y = [x | x'].
+class TabulatedLinear : public integrate::OdeSystem {
+ public:
+  TabulatedLinear(std::vector<double> times, const std::vector<LinearizedMatrices>& knots);
+  int size() const override { return 2 * n_; }
+  bool Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> ydot) override;
+
+ private:
+  int n_;
+  std::vector<double> t_;
+  std::vector<Mat> M_, G_, K_;
+  std::vector<Vec> F_;
+  Mat Mi_, Gi_, Ki_;  // workspace
+  Vec Fi_;
+  Eigen::LLT<Mat> llt_;
+};
 
 }  // namespace scole::dynamics
