@@ -9,7 +9,11 @@
 #include <new>
 
 #include "scole/dynamics/first_order.hpp"
+#include "scole/dynamics/linearize.hpp"
 #include "scole/dynamics/nonlinear_free.hpp"
+#include "scole/dynamics/nonlinear_lab.hpp"
+#include "scole/io/model_file.hpp"
+#include "scole/model/statics.hpp"
 #include "test_models.hpp"
 
 namespace {
@@ -83,6 +87,37 @@ TEST(NoAllocation, RightHandSides) {
   before = g_allocations.load();
   for (int i = 0; i < 10; ++i) sode.Rhs(0.1 * i, u, ud);
   EXPECT_EQ(g_allocations.load() - before, 0) << "allocations in the single-axis right-hand side";
+  // The N x N Newton solver of the single-axis system.
+  Vec bx = Vec::Constant(sode.size(), 1e-3);
+  sode.NewtonSetup(0.5, u, 1e-3);
+  before = g_allocations.load();
+  for (int i = 0; i < 10; ++i) {
+    sode.NewtonSetup(0.1 * i, u, 1e-3 * (i + 1));
+    sode.NewtonSolve(bx);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0) << "allocations in the Newton solver";
+  // The laboratory equations (the small hanging structure of the CLI tests, SI) and the
+  // tabulated linear system.
+  const model::ModelSpec hanging = io::LoadModel(std::string(SCOLE_SOURCE_DIR) + "/tests/cli/data/hanging-si-model.yaml");
+  const model::Spacecraft lab = model::Spacecraft::Build(hanging, {true, 9.80665});
+  const model::GravityEquilibrium eq = model::SolveGravityEquilibrium(lab, 9.80665);
+  const LabModel L = BuildLabModel(lab, eq, {4, 2});
+  NonlinearLab nlab(L, {});
+  Vec yl = nlab.Equilibrium();
+  yl.segment(nlab.w_at(), 3) = Vec3(0.1, 0.2, 0.3);
+  Vec yld(yl.size());
+  nlab.Rhs(0, yl, yld);
+  before = g_allocations.load();
+  for (int i = 0; i < 10; ++i) nlab.Rhs(0.1 * i, yl, yld);
+  EXPECT_EQ(g_allocations.load() - before, 0) << "allocations in the laboratory right-hand side";
+  RigidReference rr;
+  rr.w = Vec3(0, 0, 0.1);
+  TabulatedLinear tl({0.0, 1.0}, {Linearize(nlab, RigidReference{}), Linearize(nlab, rr)});
+  Vec z = Vec::Constant(tl.size(), 1e-3), zd(tl.size());
+  tl.Rhs(0.5, z, zd);
+  before = g_allocations.load();
+  for (int i = 0; i < 10; ++i) tl.Rhs(0.1 * i, z, zd);
+  EXPECT_EQ(g_allocations.load() - before, 0) << "allocations in the tabulated linear right-hand side";
   // The counter does count: a heap vector is seen.
   const long probe = g_allocations.load();
   Vec v(1000);
