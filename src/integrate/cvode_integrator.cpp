@@ -96,6 +96,7 @@ struct CvodeIntegrator::Impl {
   Impl(OdeSystem& s, const CvodeOptions& o) : system(s), options(o), n(s.size()) {
     if (SUNContext_Create(nullptr, &ctx) != 0) throw NumericalError("SUNContext_Create failed");
     y = N_VNew_Serial(n, ctx);
+    if (y) N_VEnableFusedOps_Serial(y, SUNTRUE);  // fewer passes over small vectors per step
     mem = CVodeCreate(o.method == Method::kBdf ? CV_BDF : CV_ADAMS, ctx);
     if (!y || !mem) throw NumericalError("CVODE allocation failed", "CV_MEM_FAIL");
     CVodeSetErrHandlerFn(mem, &ErrHandler, this);
