@@ -373,7 +373,7 @@ void SingleAxisLinear::Forcing(const ReferenceMotion& ref, Eigen::Ref<Vec> f) co
 FirstOrderOde::FirstOrderOde(const LinearizedEquations& eq, ReferenceFn reference, bool include_disturbance,
                              ForceFn forces)
     : eq_(eq), reference_(std::move(reference)), disturbance_(include_disturbance),
-      forces_(std::move(forces)), Mllt_(eq.M()) {
+      forces_(std::move(forces)), Mllt_(eq.M()), lu_(eq.dof()) {
   zero_ = Vec::Zero(eq.dof());
   r_.resize(eq.dof());
   f_.resize(eq.dof());
@@ -385,7 +385,6 @@ FirstOrderOde::FirstOrderOde(const LinearizedEquations& eq, ReferenceFn referenc
     K_ = Mat::Zero(N, N);
     Kn_ = Mat::Zero(N, N);
     Sn_ = Mat::Zero(N, N);
-    lu_ = Eigen::PartialPivLU<Mat>(N);
     w_ = Vec::Zero(N);
   }
 }

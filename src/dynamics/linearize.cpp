@@ -150,7 +150,7 @@ LinearizedMatrices Linearize(NonlinearLab& sys, const RigidReference& ref) {
 namespace scole::dynamics {
 
 TabulatedLinear::TabulatedLinear(std::vector<double> times, const std::vector<LinearizedMatrices>& knots)
-    : n_(static_cast<int>(knots.front().M.rows())), t_(std::move(times)) {
+    : n_(static_cast<int>(knots.front().M.rows())), t_(std::move(times)), llt_(n_) {
   for (const auto& k : knots) {
     M_.push_back(k.M);
     G_.push_back(k.G);
@@ -161,7 +161,6 @@ TabulatedLinear::TabulatedLinear(std::vector<double> times, const std::vector<Li
   Gi_ = Mat::Zero(n_, n_);
   Ki_ = Mat::Zero(n_, n_);
   Fi_ = Vec::Zero(n_);
-  llt_ = Eigen::LLT<Mat>(n_);
 }
 
 bool TabulatedLinear::Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> ydot) {

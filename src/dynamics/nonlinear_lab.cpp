@@ -116,7 +116,11 @@ LabModel BuildLabModel(const model::Spacecraft& sc, const model::GravityEquilibr
 }
 
 NonlinearLab::NonlinearLab(const LabModel& model, NonlinearLabOptions options)
-    : L_(model), opt_(std::move(options)), ne_(static_cast<int>(model.M_C.rows())), n_(model.body.n) {
+    : L_(model),
+      opt_(std::move(options)),
+      ne_(static_cast<int>(model.M_C.rows())),
+      n_(model.body.n),
+      ldlt_(ne_ + 3 + n_) {  // sized once (constructed in place: Eigen leaves its status unset)
   const InertiaIntegrals& I = L_.body;
   M_eta_ = L_.M_C + I.m * L_.psi_B.transpose() * L_.psi_B;
   if (opt_.damping_ratio > 0) {
@@ -131,7 +135,6 @@ NonlinearLab::NonlinearLab(const LabModel& model, NonlinearLabOptions options)
   body_ = std::make_unique<FlexibleBody>(I);
   const int N = ne_ + 3 + n_;
   Mt_ = Mat::Zero(N, N);
-  ldlt_ = Eigen::LDLT<Mat>(N);
   Mt_.topLeftCorner(ne_, ne_) = M_eta_;
   Mt_.bottomRightCorner(n_, n_) = Mat(I.M_A);
   P_ = Mat::Zero(3, ne_);
