@@ -15,6 +15,8 @@ struct UnitSystem {
   double standard_gravity;   ///< g0: 32.174049 ft/s^2 or 9.80665 m/s^2
   double earth_gm;           ///< GM of the Earth: 1.40764438e16 ft^3/s^2 or 3.986004418e14 m^3/s^2
   double earth_radius;       ///< equatorial radius: 20925646.3 ft or 6378137 m
+  double length_in_m;        ///< one length unit in metres: 0.3048 (exact) or 1
+  double mass_in_kg;         ///< one mass unit in kilograms: 14.5939029372 or 1
 };
 
 /// The unit system called `name` ("ft-slug-s" or "SI"); nullptr if unknown.
