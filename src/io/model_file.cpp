@@ -1,10 +1,10 @@
 #include "scole/io/model_file.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <functional>
 #include <map>
 #include <set>
 
+#include "inertia_check.hpp"
 #include "yaml_reader.hpp"
 
 namespace scole::io {
@@ -37,17 +37,10 @@ Mat3 ReadInertia(const YamlReader& r) {
   Mat3 I;
   const double xy = r.Get("xy", 0.0), xz = r.Get("xz", 0.0), yz = r.Get("yz", 0.0);
   I << r["xx"].Positive(true), xy, xz, xy, r["yy"].Positive(true), yz, xz, yz, r["zz"].Positive(true);
-  const Eigen::SelfAdjointEigenSolver<Mat3> es(I);
-  const Vec3 p = es.eigenvalues();
-  // Positive semi-definite, and the triangle inequality I1 + I2 >= I3 of a real mass
-  // distribution. Fitted data (the SCOLE plate: 10.917 + 39.747 = 50.664 < 50.685) can break
-  // the latter by rounding; a shortfall up to 0.1 % of I3 is accepted (the mass matrix stays
-  // positive definite either way), more is a typing error.
-  const double tol = 1e-12 * p.cwiseAbs().maxCoeff();
-  if (p.minCoeff() < -tol || p[0] + p[1] < p[2] * (1 - 1e-3))
+  const std::string problem = detail::InertiaProblem(I);
+  if (!problem.empty())
     r.Fail("not a physical inertia matrix (principal moments must be >= 0 and satisfy the triangle inequality)",
-           "principal moments " + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]),
-           "a positive semi-definite inertia with I1 + I2 >= I3");
+           problem, detail::kPhysicalInertia);
   return I;
 }
 
