@@ -8,3 +8,7 @@ endif()
 find_path(SCOLE_SPECTRA_INCLUDE Spectra/SymGEigsShiftSolver.h REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense
              sunnonlinsolfixedpoint)
+# urdfdom 3.0 (liburdfdom-dev): rigid parts of a model from a URDF file. No version in
+# find_package (its config has none). urdfdom_model brings console_bridge and tinyxml, which
+# src/io/urdf_reader.cpp uses directly (to capture urdfdom's log, to locate XML errors).
+find_package(urdfdom REQUIRED)

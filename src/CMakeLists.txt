@@ -28,8 +28,8 @@ scole_module(model SOURCES model/spacecraft.cpp model/statics.cpp model/modes.cp
 scole_module(dynamics SOURCES dynamics/inertia_integrals.cpp dynamics/flexible_body.cpp dynamics/nonlinear_free.cpp dynamics/nonlinear_lab.cpp dynamics/first_order.cpp
              DEPS scole::model scole::integrate)
 scole_module(maneuver SOURCES maneuver/profile.cpp DEPS scole::core)
-scole_module(io SOURCES io/yaml_reader.cpp io/model_file.cpp io/json.cpp
-             DEPS scole::model PRIVATE_DEPS yaml-cpp::yaml-cpp)
+scole_module(io SOURCES io/yaml_reader.cpp io/model_file.cpp io/urdf_reader.cpp io/json.cpp
+             DEPS scole::model PRIVATE_DEPS yaml-cpp::yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge)
 scole_module(sim SOURCES sim/scenario_file.cpp sim/modal_job.cpp sim/simulation_job.cpp
              DEPS scole::io scole::dynamics scole::maneuver PRIVATE_DEPS yaml-cpp::yaml-cpp)
 

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "inertia_check.hpp"
+#include "urdf_reader.hpp"
 #include "yaml_reader.hpp"
 
 namespace scole::io {
@@ -13,6 +14,15 @@ namespace {
 using detail::YamlReader;
 using model::ConnectionSpec;
 using model::ConnectionType;
+
+// What a point or body name may be, for error messages: with rigid parts from a URDF its links
+// count too.
+std::string PointNames(const model::ModelSpec& m) {
+  return m.rigid_parts_urdf.empty() ? "a name under 'points'" : "a name under 'points' or a link of " + m.rigid_parts_urdf;
+}
+std::string BodyNames(const model::ModelSpec& m) {
+  return m.rigid_parts_urdf.empty() ? "a name under 'bodies'" : "the root link of " + m.rigid_parts_urdf;
+}
 
 fe::BeamSection ReadSection(const YamlReader& r) {
   r.ExpectMap({"EA", "EI", "EI_y", "EI_z", "GJ", "mass_per_length", "Ixx_per_m", "source"});
@@ -52,10 +62,10 @@ ConnectionSpec ReadConnection(const YamlReader& r, bool is_joint, const model::M
   ConnectionSpec c;
   c.where = r.where();
   c.point = r["point"].AsString();
-  if (!m.FindPoint(c.point)) r["point"].Fail("unknown point", c.point, "a name under 'points'");
+  if (!m.FindPoint(c.point)) r["point"].Fail("unknown point", c.point, PointNames(m));
   if (is_joint) {
     c.body = r["body"].AsString();
-    if (!m.FindBody(c.body)) r["body"].Fail("unknown body", c.body, "a name under 'bodies'");
+    if (!m.FindBody(c.body)) r["body"].Fail("unknown body", c.body, BodyNames(m));
   }
   const std::string type = r["type"].AsChoice({"clamp", "pin", "universal"});
   if (type == "pin") {
@@ -108,12 +118,60 @@ void CheckConnected(const model::ModelSpec& m, const YamlReader& members) {
                        l.point, "a member end point, or give 'body' to put it on the rigid body");
 }
 
+
+std::vector<std::string> ReadAttached(const YamlReader& at, const model::ModelSpec& m) {
+  std::vector<std::string> names = at.AsStrings();
+  for (std::size_t k = 0; k < names.size(); ++k)
+    if (!m.FindPoint(names[k])) at.At(k).Fail("unknown point", names[k], PointNames(m));
+  return names;
+}
+
+void ReadBodies(const YamlReader& bodies, model::ModelSpec& m) {
+  bodies.ExpectSequence();
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const YamlReader b = bodies.At(i);
+    b.ExpectMap({"name", "mass", "center_of_mass", "inertia", "attached", "source"});
+    model::RigidBodySpec rb;
+    rb.where = b.where();
+    rb.name = b["name"].AsString();
+    rb.mass = b["mass"].Positive();
+    rb.center_of_mass = b["center_of_mass"].AsVec3();
+    rb.inertia = ReadInertia(b["inertia"]);
+    if (b.Has("attached")) rb.attached = ReadAttached(b["attached"], m);
+    m.bodies.push_back(rb);
+  }
+  if (m.bodies.empty()) bodies.Fail("at least one rigid body is needed (the reference body)");
+  if (m.bodies.size() > 1)
+    bodies.At(1).Fail("only one rigid body (the reference body) is supported; carry further parts as lumped masses");
+}
+
+// rigid_parts: {urdf: FILE, attached: [...]}: the reference body, its lumped masses, points and
+// visual meshes from a URDF file (SI by definition), converted to the model's units. The URDF's
+// points and lumped masses come in addition to the YAML's; a name given in both is an error.
+void ReadRigidParts(const YamlReader& r, const YamlReader& points, model::ModelSpec& m) {
+  r.ExpectMap({"urdf", "attached", "source"});
+  const YamlReader u = r["urdf"];
+  m.rigid_parts_urdf = detail::Resolve(r.file(), u.AsString());
+  detail::UrdfRigidParts parts = detail::ReadUrdfRigidParts(m.rigid_parts_urdf, m.units, u.where(), u.path());
+  for (const auto& p : parts.points) {
+    if (m.FindPoint(p.name))
+      points[p.name].Fail("point given twice: under 'points' and as a link of " + m.rigid_parts_urdf, p.name,
+                          "each name once");
+    m.points.push_back(p);
+  }
+  parts.body.where = r.where();
+  if (r.Has("attached")) parts.body.attached = ReadAttached(r["attached"], m);
+  m.bodies.push_back(parts.body);
+  m.lumped_masses = parts.lumped_masses;
+  m.visual_meshes = parts.meshes;
+}
+
 }  // namespace
 
 model::ModelSpec LoadModel(const std::string& path) {
   const YamlReader root = YamlReader::Load(path);
   root.ExpectMap({"name", "units", "description", "source", "mesh", "points", "sections", "members",
-                  "bodies", "lumped_masses", "reference_body", "suspension"});
+                  "bodies", "rigid_parts", "lumped_masses", "reference_body", "suspension"});
   model::ModelSpec m;
   m.file = path;
   m.name = root["name"].AsString();
@@ -134,31 +192,17 @@ model::ModelSpec LoadModel(const std::string& path) {
 
   for (const auto& [name, s] : root["sections"].Items()) m.sections.push_back({name, ReadSection(s)});
 
-  const YamlReader bodies = root["bodies"];
-  bodies.ExpectSequence();
-  for (std::size_t i = 0; i < bodies.size(); ++i) {
-    const YamlReader b = bodies.At(i);
-    b.ExpectMap({"name", "mass", "center_of_mass", "inertia", "attached", "source"});
-    model::RigidBodySpec rb;
-    rb.where = b.where();
-    rb.name = b["name"].AsString();
-    rb.mass = b["mass"].Positive();
-    rb.center_of_mass = b["center_of_mass"].AsVec3();
-    rb.inertia = ReadInertia(b["inertia"]);
-    if (b.Has("attached")) {
-      const YamlReader at = b["attached"];
-      rb.attached = at.AsStrings();
-      for (std::size_t k = 0; k < rb.attached.size(); ++k)
-        if (!m.FindPoint(rb.attached[k])) at.At(k).Fail("unknown point", rb.attached[k], "a name under 'points'");
-    }
-    m.bodies.push_back(rb);
+  if (root.Has("rigid_parts")) {
+    if (root.Has("bodies"))
+      root["bodies"].Fail("the reference body is given twice: under 'bodies' and by rigid_parts.urdf", "",
+                          "one of 'bodies', 'rigid_parts'");
+    ReadRigidParts(root["rigid_parts"], root["points"], m);
+  } else {
+    ReadBodies(root["bodies"], m);
   }
-  if (m.bodies.empty()) bodies.Fail("at least one rigid body is needed (the reference body)");
-  if (m.bodies.size() > 1)
-    bodies.At(1).Fail("only one rigid body (the reference body) is supported; carry further parts as lumped masses");
   m.reference_body = root.Get("reference_body", m.bodies.front().name);
   if (!m.FindBody(m.reference_body))
-    root["reference_body"].Fail("unknown body", m.reference_body, "a name under 'bodies'");
+    root["reference_body"].Fail("unknown body", m.reference_body, BodyNames(m));
 
   const YamlReader members = root["members"];
   members.ExpectSequence();
@@ -175,7 +219,7 @@ model::ModelSpec LoadModel(const std::string& path) {
     mm.to = r["to"].AsString();
     for (const char* k : {"from", "to"}) {
       const std::string p = r[k].AsString();
-      if (!m.FindPoint(p)) r[k].Fail("unknown point", p, "a name under 'points'");
+      if (!m.FindPoint(p)) r[k].Fail("unknown point", p, PointNames(m));
     }
     const Vec3 axis = m.FindPoint(mm.to)->x - m.FindPoint(mm.from)->x;
     if (axis.norm() <= 0) r["to"].Fail("the member has zero length", mm.to, "two distinct points");
@@ -202,11 +246,17 @@ model::ModelSpec LoadModel(const std::string& path) {
       model::LumpedMassSpec l;
       l.where = r.where();
       l.name = r["name"].AsString();
+      for (const auto& other : m.lumped_masses)
+        if (other.name == l.name)
+          r["name"].Fail("duplicate lumped mass name", l.name,
+                         m.rigid_parts_urdf.empty() ? "a unique name"
+                                                    : "a unique name (the links of " + m.rigid_parts_urdf +
+                                                          " with <inertial> are lumped masses too)");
       l.point = r["point"].AsString();
-      if (!m.FindPoint(l.point)) r["point"].Fail("unknown point", l.point, "a name under 'points'");
+      if (!m.FindPoint(l.point)) r["point"].Fail("unknown point", l.point, PointNames(m));
       l.mass = r["mass"].Positive();
       l.body = r.Get("body", std::string());
-      if (!l.body.empty() && !m.FindBody(l.body)) r["body"].Fail("unknown body", l.body, "a name under 'bodies'");
+      if (!l.body.empty() && !m.FindBody(l.body)) r["body"].Fail("unknown body", l.body, BodyNames(m));
       m.lumped_masses.push_back(l);
     }
   }

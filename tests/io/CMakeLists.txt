@@ -1,5 +1,7 @@
 # tests/io: strict YAML reading (io::LoadModel, InputError messages) and the results writers
-# (io::Json, io::AtomicOutputs). Suites are named io_* so that `ctest -R io_` selects them.
+# (io::Json, io::AtomicOutputs), rigid parts from URDF. Suites are named io_* so that
+# `ctest -R io_` selects them.
 scole_test(io_model_file_test model_file_test.cpp)
 scole_test(io_input_error_test input_error_test.cpp)
 scole_test(io_json_test json_test.cpp)
+scole_test(io_urdf_test urdf_test.cpp)

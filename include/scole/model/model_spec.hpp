@@ -53,6 +53,17 @@ struct LumpedMassSpec {
   SourceLocation where;
 };
 
+/// A visual mesh of a rigid part (a URDF <visual> with a <mesh>), kept for a renderer; the
+/// mesh file itself is not read. A mesh vertex v maps to the body frame as
+/// position + rotation * scale.cwiseProduct(v).
+struct VisualMeshSpec {
+  std::string link;                      ///< the URDF link it belongs to
+  std::string file;                      ///< the mesh file, resolved against the URDF's directory
+  Vec3 scale = Vec3::Ones();             ///< URDF scale / length unit in m: mesh -> model lengths
+  Vec3 position = Vec3::Zero();          ///< mesh origin in the body frame [length]
+  Mat3 rotation = Mat3::Identity();      ///< mesh axes to body axes
+};
+
 /// Rotations a connection leaves free, about the body axes x0, y0, z0.
 using FreeRotations = std::array<bool, 3>;
 
@@ -102,6 +113,8 @@ struct ModelSpec {
   std::vector<LumpedMassSpec> lumped_masses;
   std::string reference_body;  ///< the body that carries the frame x0 y0 z0
   std::optional<SuspensionSpec> suspension;
+  std::string rigid_parts_urdf;  ///< the URDF the rigid parts came from (empty: all from YAML)
+  std::vector<VisualMeshSpec> visual_meshes;  ///< from the URDF
 
   const PointSpec* FindPoint(const std::string& n) const;
   const SectionSpec* FindSection(const std::string& n) const;
