@@ -1,19 +1,136 @@
-// Rigid parts from a URDF (rigid_parts.urdf, src/io/urdf_reader.cpp): the frames, units and
-// meshes of small URDFs, and the errors.
+// Rigid parts from a URDF (rigid_parts.urdf, src/io/urdf_reader.cpp): data/models/scole-urdf.yaml
+// against the YAML-only data/models/scole.yaml, the frames, units and meshes of small URDFs, and
+// the errors.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "io_test_util.hpp"
 #include "scole/core/error.hpp"
 #include "scole/io/model_file.hpp"
+#include "scole/model/modes.hpp"
+#include "scole/model/spacecraft.hpp"
+#include "scole/model/statics.hpp"
 
 namespace scole::io {
 namespace {
 
 using test::ScratchDir;
+using test::SourcePath;
+
+struct ScoleBoth {
+  model::ModelSpec yaml = LoadModel(SourcePath("data/models/scole.yaml"));
+  model::ModelSpec urdf = LoadModel(SourcePath("data/models/scole-urdf.yaml"));
+};
+const ScoleBoth& Scole() {
+  static const ScoleBoth s;
+  return s;
+}
+
+// Tolerances. The URDF holds the YAML's numbers converted to SI: lengths as exact decimals
+// (ft x 0.3048 has 8 decimals), masses and inertias to 15 significant digits (rounding
+// <= 5e-16 relative); reading them back divides by 0.3048 and 14.59... (1 ulp each). So every
+// number of the model agrees to a few 1e-16 relative, and sums of them to about 1e-15 of their
+// largest term (measured: 5e-16 for the plate's mass and inertia, 3e-16 for the total mass and
+// I_B). kSpec = 1e-14 relative leaves a factor 10 or more.
+constexpr double kSpec = 1e-14;
+
+TEST(io_UrdfScole, RigidPartsEqualTheYamlOnes) {
+  const auto& [y, u] = Scole();
+  EXPECT_EQ(u.rigid_parts_urdf, SourcePath("data/models/scole.urdf"));
+  EXPECT_EQ(u.reference_body, "shuttle");
+  ASSERT_EQ(u.bodies.size(), 1u);
+  const model::RigidBodySpec &by = y.bodies[0], &bu = u.bodies[0];
+  EXPECT_EQ(bu.name, by.name);
+  EXPECT_NEAR(bu.mass, by.mass, kSpec * by.mass);
+  EXPECT_EQ(bu.center_of_mass, by.center_of_mass);  // O, exactly zero in both
+  EXPECT_LT((bu.inertia - by.inertia).norm(), kSpec * by.inertia.norm());
+  EXPECT_EQ(bu.attached, by.attached);
+  // Every point and lumped mass of scole.yaml is in the URDF model, from either file.
+  EXPECT_EQ(u.points.size(), y.points.size());
+  for (const auto& p : y.points) {
+    const model::PointSpec* q = u.FindPoint(p.name);
+    ASSERT_NE(q, nullptr) << p.name;
+    EXPECT_LT((q->x - p.x).norm(), kSpec * std::max(1.0, p.x.norm())) << p.name;
+  }
+  ASSERT_EQ(u.lumped_masses.size(), y.lumped_masses.size());
+  for (const auto& l : y.lumped_masses) {
+    const auto it = std::find_if(u.lumped_masses.begin(), u.lumped_masses.end(),
+                                 [&](const model::LumpedMassSpec& k) { return k.name == l.name; });
+    ASSERT_NE(it, u.lumped_masses.end()) << l.name;
+    EXPECT_EQ(it->point, l.point);
+    EXPECT_EQ(it->body, l.body);
+    EXPECT_NEAR(it->mass, l.mass, kSpec * l.mass) << l.name;
+  }
+  // The plate's picture: the mesh file exists, its ft coordinates scale to ft (0.3048 / 0.3048).
+  ASSERT_EQ(u.visual_meshes.size(), 1u);
+  const model::VisualMeshSpec& v = u.visual_meshes[0];
+  EXPECT_EQ(v.link, "shuttle");
+  EXPECT_EQ(v.file, SourcePath("data/models/meshes/shuttle-plate.obj"));
+  EXPECT_TRUE(std::filesystem::exists(v.file));
+  EXPECT_LT((v.scale - Vec3::Ones()).norm(), 1e-15);
+  EXPECT_TRUE(y.visual_meshes.empty());
+}
+
+TEST(io_UrdfScole, SameMassPropertiesAsTheYamlModel) {
+  const auto& [y, u] = Scole();
+  const model::MassProperties my = model::Spacecraft::Build(y, {}).Mass();
+  const model::MassProperties mu = model::Spacecraft::Build(u, {}).Mass();
+  // kSpec, with the spacecraft's own sums (about 50 terms: body, masses, elements) on top; the
+  // centre of mass is compared against the structure's size (10 ft), as its components are
+  // small differences of large moments.
+  EXPECT_NEAR(mu.mass, my.mass, kSpec * my.mass);
+  EXPECT_LT((mu.center_of_mass - my.center_of_mass).norm(), kSpec * 10.0);
+  const Vec3 B = y.FindPoint("B")->x;
+  const Mat3 Iy = my.InertiaAbout(B), Iu = mu.InertiaAbout(B);
+  EXPECT_LT((Iu - Iy).cwiseAbs().maxCoeff(), kSpec * Iy.norm()) << (Iu - Iy);
+}
+
+std::vector<double> Sorted(const Vec& v) {
+  std::vector<double> s(v.data(), v.data() + v.size());
+  std::sort(s.begin(), s.end());
+  return s;
+}
+
+// Frequencies of the two models: the matrices differ by the ~1e-15 above, which moves an
+// eigenvalue by as much relative (a few hundred times more for the laboratory rocking modes,
+// the small remainder of gravity terms 300 times larger), and the iterative eigen solver adds
+// its own convergence error. Measured: 3e-13 (space) and 1.3e-12 (laboratory) at worst; 1e-9
+// is far above both and far below any physical difference. Rigid modes are zero to round-off of
+// an O(1e6) stiffness in both: compared against 1e-4 Hz, as in tests/model/scole_test.cpp.
+void ExpectSameFrequencies(const Vec& fy, const Vec& fu) {
+  const std::vector<double> a = Sorted(fy), b = Sorted(fu);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (std::abs(a[i]) < 1e-4) {
+      EXPECT_LT(std::abs(b[i]), 1e-4) << "mode " << i + 1;
+      continue;
+    }
+    EXPECT_NEAR(b[i], a[i], 1e-9 * a[i]) << "mode " << i + 1;
+  }
+}
+
+TEST(io_UrdfScole, SameFrequenciesInSpace) {
+  const auto& [y, u] = Scole();
+  const model::Spacecraft sy = model::Spacecraft::Build(y, {}), su = model::Spacecraft::Build(u, {});
+  ExpectSameFrequencies(model::ComputeModes(sy, sy.K_elastic(), 16).frequencies_hz,
+                        model::ComputeModes(su, su.K_elastic(), 16).frequencies_hz);
+}
+
+TEST(io_UrdfScole, SameFrequenciesInTheLaboratory) {
+  const auto& [y, u] = Scole();
+  auto lab = [](const model::ModelSpec& m) {
+    const double g = m.units.standard_gravity;
+    const model::Spacecraft sc = model::Spacecraft::Build(m, {true, g});
+    const model::GravityEquilibrium eq = model::SolveGravityEquilibrium(sc, g);
+    return model::ComputeModes(sc, model::LinearizedStiffness(sc, eq), 20).frequencies_hz;
+  };
+  ExpectSameFrequencies(lab(y), lab(u));
+}
 
 // --- small URDFs --------------------------------------------------------------------------------
 
