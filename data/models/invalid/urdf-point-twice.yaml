@@ -1,0 +1,13 @@
+# Broken model for data/configs/invalid/model-urdf-point-twice.yaml: point A is given under points and as a link of the URDF.
+name: tiny boom
+units: SI
+rigid_parts:
+  urdf: hub.urdf
+  attached: [A]
+points:
+  A: [0, 0, -0.5]
+  T: [0, 0, -2.5]
+sections:
+  tube: {EA: 7.0e7, EI: 1.0e4, GJ: 8.0e3, mass_per_length: 1.0, Ixx_per_m: 1.0e-3}
+members:
+  - {name: boom, from: A, to: T, section: tube, elements: 2}
