@@ -187,6 +187,12 @@ Scenario LoadScenario(const std::string& path) {
     c.eigen_count = r.Get("eigen_count", c.eigen_count);
     if (c.eigen_count < 1 || c.eigen_count > 500)
       r["eigen_count"].Fail("out of range", std::to_string(c.eigen_count), "1 to 500");
+    if (s.environment.type != EnvironmentType::kSpace && c.consistent_stiffening)
+      r["stiffening"].Fail(std::string("consistent stiffening is built for the free-space first-order equations; in ") +
+                               ToString(s.environment.type) +
+                               " the equations come from the nonlinear ones, whose appendage is linear"
+                               " (the laboratory keeps the preload of the hanging state)",
+                           "consistent", "conventional, or environment.type: space");
     if (s.environment.type != EnvironmentType::kSpace && c.equations == SimulationConfig::Equations::kQuasiModal)
       (r.Has("equations") ? r["equations"] : r)
           .Fail(std::string("the quasi-modal form runs in free space (in ") + ToString(s.environment.type) +
