@@ -13,4 +13,4 @@ simulation:
   solver: {method: adams, rtol: 1.0e-11, atol: 1.0e-13}
   initial:
     angular_velocity: [0.3, 0.2, 0.5]   # rad/s, body frame
-    mode_amplitude: 0.5                  # of the first clamped mode (mass-normalised)
+    mode_amplitude: 0.15                 # of the first clamped mode (mass-normalised): 0.42 ft

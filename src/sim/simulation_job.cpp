@@ -112,6 +112,21 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
   integrate::CvodeStats stats;
   double setup = 0;  // building the equations (modes, projections), before integration
   int dof = 0;
+  // Validity guard: the largest elastic translation and rotation of any appendage node over
+  // the run, from the FE coordinates q (the equations assume both small).
+  const SpMat Pq = sc.T_deform().middleCols(sc.q_offset(), sc.num_q());
+  double max_defl = 0, max_rot = 0, span = 0;
+  for (int i = 0; i < sc.mesh().num_nodes(); ++i)
+    if (sc.roles()[i] == model::NodeRole::kAppendage) span = std::max(span, (sc.mesh().nodes[i] - sc.pivot()).norm());
+  Vec u_full(sc.num_full());
+  auto track = [&](const Vec& q_fe) {
+    u_full = Pq * q_fe;
+    for (int i = 0; i < sc.mesh().num_nodes(); ++i) {
+      if (sc.roles()[i] != model::NodeRole::kAppendage) continue;
+      max_defl = std::max(max_defl, u_full.segment<3>(6 * i).norm());
+      max_rot = std::max(max_rot, u_full.segment<3>(6 * i + 3).norm());
+    }
+  };
   auto vib = [&](const Eigen::Ref<const Vec>& q, const Eigen::Ref<const Vec>& qd) {
     return 0.5 * q.dot(ii.K_A * q) + 0.5 * qd.dot(ii.M_A * qd);
   };
@@ -289,11 +304,13 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
       const double E = sys.Energy(y) - E_rest;  // energy of the motion about the hanging state
       if (!ref.profile && E0 > 0) dE = std::max(dE, std::abs(E - E0) / E0);
       row(t, sys.VibrationEnergy(y), E, sys.JointDisplacement(y).norm());
+      const Vec qr = y.segment(sys.q_at(), sys.n());
+      track(L.basis.size() ? Vec(L.basis * qr) : qr);
     });
     stats = cv.stats();
   } else if (nonlinear) {
-    const dynamics::InertiaIntegrals iin =
-        c.modes > 0 ? dynamics::Project(ii, dynamics::ClampedAppendageModes(ii, c.modes)) : ii;
+    const Mat Xc = c.modes > 0 ? dynamics::ClampedAppendageModes(ii, c.modes) : Mat();
+    const dynamics::InertiaIntegrals iin = c.modes > 0 ? dynamics::Project(ii, Xc) : ii;
     dynamics::NonlinearFreeOptions opt;
     opt.damping_ratio = c.damping_ratio;
     if (orbit) opt.earth_gm = s.model.units.earth_gm;
@@ -356,6 +373,8 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
         dH = std::max(dH, (H - H0).norm() / H0.norm());
       }
       row(t, sys.VibrationEnergy(y), E, H.norm());
+      const Vec qr = y.segment(sys.q_at(), sys.n());
+      track(Xc.size() ? Vec(Xc * qr) : qr);
     });
     stats = cv.stats();
   } else if (lab || orbit) {
@@ -415,7 +434,12 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
     };
     integrate::CvodeIntegrator cv(sys, co);
     row(0, vibration(y0), 0, 0);
-    res = cv.Integrate(0, y0, times, [&](double t, const Vec& y) { row(t, vibration(y), 0, 0); });
+    const Mat Xq = lab ? L->basis : (c.modes > 0 ? dynamics::ClampedAppendageModes(ii, c.modes) : Mat());
+    res = cv.Integrate(0, y0, times, [&](double t, const Vec& y) {
+      row(t, vibration(y), 0, 0);
+      const Vec qr = y.segment(q_at, nq);
+      track(Xq.size() ? Vec(Xq * qr) : qr);
+    });
     stats = cv.stats();
   } else {
     std::unique_ptr<dynamics::LinearizedEquations> eq;
@@ -452,17 +476,19 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
     const int N = eq->dof();
     row(0, 0, 0, 0);
     // Quasi-modal: the vibration energy in the modal coordinates, X_q^T K_A X_q and X_q^T M_A X_q.
-    Mat Ku, Mu;
+    Mat Ku, Mu, Xq_modes;
     if (qm) {
-      const Mat Xq = qm->X().bottomRows(ii.n);
-      Ku = Xq.transpose() * (ii.K_A * Xq);
-      Mu = Xq.transpose() * (ii.M_A * Xq);
+      Xq_modes = qm->X().bottomRows(ii.n);
+      Ku = Xq_modes.transpose() * (ii.K_A * Xq_modes);
+      Mu = Xq_modes.transpose() * (ii.M_A * Xq_modes);
     }
     res = cv.Integrate(0, Vec::Zero(ode.size()), times, [&](double t, const Vec& y) {
       if (qm) {
         row(t, 0.5 * y.head(N).dot(Ku * y.head(N)) + 0.5 * y.tail(N).dot(Mu * y.tail(N)), 0, 0);
+        track(Xq_modes * y.head(N));
       } else {
         row(t, vib(y.segment(6, ii.n), y.segment(N + 6, ii.n)), 0, 0);
+        track(y.segment(6, ii.n));
       }
     });
     stats = cv.stats();
@@ -503,6 +529,14 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
     j["conservation"]["energy_rel_drift"] = dE;
     if (!lab) j["conservation"]["momentum_rel_drift"] = dH;  // gravity and the ceiling act in the lab
   }
+  // Small-motion range: elastic rotations of 0.1 rad (the linear kinematics u = Phi q err by
+  // ~theta^2/6 = 0.2 %) or deflections of 5 % of the appendage's span.
+  constexpr double kMaxRotation = 0.1, kMaxDeflectionShare = 0.05;
+  const bool small = max_rot <= kMaxRotation && max_defl <= kMaxDeflectionShare * span;
+  j["validity"]["max_deflection"] = max_defl;
+  j["validity"]["max_rotation_rad"] = max_rot;
+  j["validity"]["span"] = span;
+  j["validity"]["small_motion"] = small;
   std::ostringstream rep;
   rep << "scole-sim: " << s.model.name << ", " << ToString(s.environment.type) << ", " << ToString(c.equations)
       << " equations, " << dof << " DOFs, " << stats.steps << " steps, " << stats.rhs_evals << " RHS evaluations, "
@@ -523,6 +557,12 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
                     " deg from the LVLH frame\n";
   }
   rep << orbit_report;
+  if (!small)
+    rep << "warning: the elastic motion leaves the small-motion range the equations assume: deflection "
+        << Fmt("%.3g", max_defl) << " " << s.model.units.length << " (" << Fmt("%.1f", 100 * max_defl / span)
+        << " % of the " << Fmt("%.4g", span) << "-" << s.model.units.length << " span; limit "
+        << Fmt("%.0f", 100 * kMaxDeflectionShare) << " %), rotation " << Fmt("%.3g", max_rot) << " rad (limit "
+        << Fmt("%.2g", kMaxRotation) << ")\n";
   rep << "vibration energy: final " << Fmt("%.6g", e_final) << ", peak " << Fmt("%.6g", e_peak) << " ["
       << s.model.units.force << " " << s.model.units.length << "]\n";
   if (!c.export_times.empty() && s.environment.type == EnvironmentType::kSpace) {

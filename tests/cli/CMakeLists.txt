@@ -97,3 +97,7 @@ cli_args(output_is_a_file RC 1 ARGS "${space_config}|-o|@WORK@/taken/file" STDER
 cli_args(failure_keeps_old_outputs RC 1 ARGS "${bad_config}|-o|@WORK@/out" STDERR "^scole-sim: error: "
          TOUCH "@WORK@/out/summary.json" UNCHANGED "@WORK@/out")
 
+# The validity guard: the paper's 180-degree roll with shuttle-only actuation leaves the
+# small-motion range (Sec. VIII).
+cli_args(validity_warning_roll180 RC 0 ARGS "${PROJECT_SOURCE_DIR}/data/configs/scole-roll180.yaml"
+         STDOUT "warning: the elastic motion leaves the small-motion range")

@@ -25,7 +25,8 @@ def main(argv):
         doc = json.load(f)
     problems = []
     for key in ["units", "simulation.equations", "simulation.dof", "simulation.steps",
-                "simulation.rhs_evals", "simulation.wall_time_s", "energy.final", "energy.peak"]:
+                "simulation.rhs_evals", "simulation.wall_time_s", "energy.final", "energy.peak",
+                "validity.max_deflection", "validity.max_rotation_rad", "validity.small_motion"]:
         try:
             get(doc, key)
         except (KeyError, TypeError):

@@ -140,7 +140,7 @@ TEST(Linearize, LaboratoryAtRestGivesTheHandDerivedStiffness) {
   EXPECT_GT(S.F.cwiseAbs().maxCoeff(), 0);  // the slew loads the appendage and the cable
   // The zero-order moment about B (Eq. 47): I(q_0) w' + w x I(q_0) w - s x g; for a turn about
   // the vertical its z component is the sagged structure's I_zz w' (gyroscopic and gravity
-  // terms have no z part), 0.1 % off the undeformed I_B,zz: the sag of the 130-ft mast.
+  // terms have no z part), 0.1 % off the undeformed I_B,zz: the sag of the 10-ft mast and its antenna.
   const double Izz = S.M(lr.M_C.rows() + 2, lr.M_C.rows() + 2);
   EXPECT_NEAR(S.moment.z(), Izz * 0.1, 1e-9 * Izz * 0.1);
   EXPECT_NEAR(Izz, lr.body.I0(2, 2), 2e-3 * lr.body.I0(2, 2));
