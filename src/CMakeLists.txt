@@ -1,5 +1,6 @@
 # One library per module; lower modules never link higher ones:
 #   core <- math <- fe <- model <- io <- sim ; scole::scole is the umbrella.
+#   render (scene, OSMesa renderer, plots, VTK series) depends on core only.
 configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in
                ${PROJECT_BINARY_DIR}/include/scole/version.hpp @ONLY)
 
@@ -32,7 +33,11 @@ scole_module(io SOURCES io/yaml_reader.cpp io/model_file.cpp io/json.cpp
              DEPS scole::model PRIVATE_DEPS yaml-cpp::yaml-cpp)
 scole_module(sim SOURCES sim/scenario_file.cpp sim/modal_job.cpp sim/simulation_job.cpp
              DEPS scole::io scole::dynamics scole::maneuver PRIVATE_DEPS yaml-cpp::yaml-cpp)
+scole_module(render SOURCES render/scene.cpp render/image.cpp render/renderer.cpp render/text.cpp
+             DEPS scole::core
+             PRIVATE_DEPS PkgConfig::OSMESA PkgConfig::STB Freetype::Freetype)
 
 add_library(scole_scole INTERFACE)
 add_library(scole::scole ALIAS scole_scole)
-target_link_libraries(scole_scole INTERFACE scole::sim scole::dynamics scole::integrate scole::maneuver)
+target_link_libraries(scole_scole INTERFACE scole::sim scole::dynamics scole::integrate scole::maneuver
+                      scole::render)

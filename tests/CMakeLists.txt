@@ -1,11 +1,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# scole_test(<name> <sources...> [ENVIRONMENT <VAR=value>]): one GoogleTest executable, each
+# test case a CTest test (run with the environment entry, if given).
 function(scole_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(T "" "ENVIRONMENT" "" ${ARGN})
+  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE scole::scole GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE SCOLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   scole_target_warnings(${name})
-  gtest_discover_tests(${name} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60)
+  set(props)
+  if(T_ENVIRONMENT)
+    set(props PROPERTIES ENVIRONMENT "${T_ENVIRONMENT}")
+  endif()
+  gtest_discover_tests(${name} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60 ${props})
 endfunction()
 
 add_subdirectory(fe)     # closed-form element and assembly tests
@@ -14,3 +21,4 @@ add_subdirectory(io)     # strict YAML, results files
 add_subdirectory(cli)    # the scole-sim program: smoke tests and failure paths
 add_subdirectory(dynamics)  # equations of motion, integrals, CVODE
 add_subdirectory(maneuver)  # maneuver planning
+add_subdirectory(render)    # scene, OSMesa renderer, mesh files, plots, VTK series
