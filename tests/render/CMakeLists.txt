@@ -4,3 +4,4 @@
 set(lsan "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 scole_test(render_scene_test scene_test.cpp)
 scole_test(render_renderer_test renderer_test.cpp ENVIRONMENT ${lsan})
+scole_test(render_mesh_file_test mesh_file_test.cpp)
