@@ -8,10 +8,13 @@ endif()
 find_path(SCOLE_SPECTRA_INCLUDE Spectra/SymGEigsShiftSolver.h REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense
              sunnonlinsolfixedpoint)
-# render: OSMesa (software off-screen GL; do not also link libGL), stb (PNG; implementation in
-# libstb.so), FreeType (labels), assimp (mesh files).
+# render: OSMesa (software off-screen GL; do not also link libGL), PLplot's C++ binding (its
+# CMake config is broken on Debian 12: pkg-config), stb (PNG; implementation in libstb.so),
+# FreeType (labels), assimp (mesh files).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(PLPLOTCXX REQUIRED IMPORTED_TARGET plplot-c++)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)   # plsexit, plsabort: C library
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(Freetype REQUIRED)
 find_package(assimp 5.2 REQUIRED)
