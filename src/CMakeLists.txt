@@ -34,7 +34,7 @@ scole_module(io SOURCES io/yaml_reader.cpp io/model_file.cpp io/json.cpp
 scole_module(sim SOURCES sim/scenario_file.cpp sim/modal_job.cpp sim/simulation_job.cpp
              DEPS scole::io scole::dynamics scole::maneuver PRIVATE_DEPS yaml-cpp::yaml-cpp)
 scole_module(render SOURCES render/scene.cpp render/image.cpp render/renderer.cpp render/text.cpp
-                            render/mesh_file.cpp render/plot.cpp
+                            render/mesh_file.cpp render/plot.cpp render/vtk_series.cpp
              DEPS scole::core
              PRIVATE_DEPS PkgConfig::OSMESA PkgConfig::STB Freetype::Freetype assimp::assimp
                           PkgConfig::PLPLOTCXX PkgConfig::PLPLOT)
