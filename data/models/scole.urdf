@@ -28,7 +28,7 @@
            the front, 0.62 in thick. The mesh is in ft; the scale makes it metres. -->
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry>
-        <mesh filename="meshes/shuttle-plate.obj" scale="0.3048 0.3048 0.3048"/>
+        <mesh filename="shuttle-plate.obj" scale="0.3048 0.3048 0.3048"/>
       </geometry>
     </visual>
   </link>

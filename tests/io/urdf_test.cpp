@@ -70,7 +70,7 @@ TEST(io_UrdfScole, RigidPartsEqualTheYamlOnes) {
   ASSERT_EQ(u.visual_meshes.size(), 1u);
   const model::VisualMeshSpec& v = u.visual_meshes[0];
   EXPECT_EQ(v.link, "shuttle");
-  EXPECT_EQ(v.file, SourcePath("data/models/meshes/shuttle-plate.obj"));
+  EXPECT_EQ(v.file, SourcePath("data/models/shuttle-plate.obj"));
   EXPECT_TRUE(std::filesystem::exists(v.file));
   EXPECT_LT((v.scale - Vec3::Ones()).norm(), 1e-15);
   EXPECT_TRUE(y.visual_meshes.empty());
