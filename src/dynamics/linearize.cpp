@@ -33,7 +33,8 @@ struct Problem {
   Vec step_x, step_v;            // difference steps per coordinate
 };
 
-LinearizedMatrices Solve(const Problem& p) {
+// Also returns, in `loads`, the zero-order loads on every row (zero off the rigid rows).
+LinearizedMatrices Solve(const Problem& p, Vec& loads) {
   const int N = p.N;
   Mat M0;
   Vec z0;
@@ -65,6 +66,7 @@ LinearizedMatrices Solve(const Problem& p) {
   out.K_S = 0.5 * (K + K.transpose());
   out.K_NS = 0.5 * (K - K.transpose());
   for (int r : p.rigid_rows) out.F[r] = 0;  // zero by construction; round-off removed
+  loads = l;
   return out;
 }
 
@@ -101,13 +103,10 @@ LinearizedMatrices Linearize(NonlinearFree& sys, const RigidReference& ref) {
   p.step_x = Vec::Constant(N, 1e-5);
   p.step_x.head<3>().setConstant(std::max(1e-5, 1e-4 * ref.R.norm()));
   p.step_v = Vec::Constant(N, 1e-5);
-  LinearizedMatrices out = Solve(p);
-  Mat M0;
-  Vec z0;
-  sys.MassAndForces(0, state(Vec::Zero(N), Vec::Zero(N)), M0, z0);
-  const Vec need = M0 * p.accelerations(Vec::Zero(N), Vec::Zero(N)) - z0;
-  out.force = need.head<3>();
-  out.moment = need.segment<3>(3);
+  Vec loads;
+  LinearizedMatrices out = Solve(p, loads);
+  out.force = loads.head<3>();
+  out.moment = loads.segment<3>(3);
   return out;
 }
 
@@ -137,11 +136,9 @@ LinearizedMatrices Linearize(NonlinearLab& sys, const RigidReference& ref) {
   p.rigid_rows = {ne, ne + 1, ne + 2};  // the moment on the body; the joint carries the force
   p.step_x = Vec::Constant(N, 1e-5);
   p.step_v = Vec::Constant(N, 1e-5);
-  LinearizedMatrices out = Solve(p);
-  Mat M0;
-  Vec z0;
-  sys.MassAndForces(0, state(Vec::Zero(N), Vec::Zero(N)), M0, z0);
-  out.moment = (M0 * p.accelerations(Vec::Zero(N), Vec::Zero(N)) - z0).segment<3>(ne);
+  Vec loads;
+  LinearizedMatrices out = Solve(p, loads);
+  out.moment = loads.segment<3>(ne);
   return out;
 }
 

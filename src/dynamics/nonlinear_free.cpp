@@ -17,7 +17,8 @@ Mat3 Rot(const Eigen::Ref<const Vec>& y) {
 
 NonlinearFree::NonlinearFree(const InertiaIntegrals& ii, NonlinearFreeOptions options)
     : I_(ii), opt_(std::move(options)), n_(ii.n) {
-  const Mat MA = Mat(I_.M_A);
+  MA_ = Mat(I_.M_A);
+  const Mat& MA = MA_;
   Eigen::LLT<Mat> llt(MA);
   Minv_ = llt.solve(Mat::Identity(n_, n_));
   Minv_PhiB_T_ = Minv_ * I_.Phi_bar.transpose();
@@ -44,7 +45,7 @@ void NonlinearFree::MassAndForces(double t, const Eigen::Ref<const Vec>& y, Mat&
   M.topLeftCorner<6, 6>() = body_->RigidMass();
   M.topRightCorner(6, n_) = body_->B();
   M.bottomLeftCorner(n_, 6) = body_->B().transpose();
-  M.bottomRightCorner(n_, n_) = Mat(I_.M_A);
+  M.bottomRightCorner(n_, n_) = MA_;
   z.resize(6 + n_);
   z.head<6>() = f6;
   z.tail(n_) = fq_;

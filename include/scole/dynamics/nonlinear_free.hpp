@@ -65,6 +65,7 @@ class NonlinearFree : public integrate::OdeSystem {
   const InertiaIntegrals& I_;
   NonlinearFreeOptions opt_;
   int n_;
+  Mat MA_;              // M_A, dense
   Mat Minv_;            // M_A^{-1}, dense
   Mat Minv_PhiB_T_;     // M_A^{-1} Phi_bar^T (n x 3)
   Mat C_damp_;          // appendage damping matrix (n x n) or empty
