@@ -51,7 +51,7 @@ std::string MatrixMarket(const Mat& A, const std::string& comment) {
 
 }  // namespace
 
-SimulationJobResult RunSimulationJob(const Scenario& s) {
+SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progress) {
   const SimulationConfig& c = *s.simulation;
   const auto wall0 = std::chrono::steady_clock::now();  // setup (model, integrals, modes) included
   const bool lab = s.environment.type == EnvironmentType::kLaboratory;
@@ -106,6 +106,7 @@ SimulationJobResult RunSimulationJob(const Scenario& s) {
     csv << "\n";
     e_final = evib;
     e_peak = std::max(e_peak, evib);
+    if (progress) progress(t, t_end);
   };
 
   integrate::IntegrationResult res;

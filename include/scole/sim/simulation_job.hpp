@@ -3,6 +3,7 @@
 /// The time-integration job of a scenario (free space): the maneuver planned as a rigid-body
 /// rotation, then the nonlinear equations (Eq. 18), the first-order equations (Eq. 50) or their
 /// quasi-modal form (Eq. 67) integrated with CVODE; time histories and a summary.
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,7 +21,11 @@ struct SimulationJobResult {
   std::vector<std::pair<std::string, std::string>> matrices;
 };
 
+/// Called at every output time with the simulated time and the run's end time [s] (for a
+/// progress bar); must be cheap. May be empty.
+using ProgressFn = std::function<void(double t, double t_end)>;
+
 /// Throws InputError or NumericalError (the CVODE flag and the last good time).
-SimulationJobResult RunSimulationJob(const Scenario& scenario);
+SimulationJobResult RunSimulationJob(const Scenario& scenario, const ProgressFn& progress = {});
 
 }  // namespace scole::sim

@@ -1,0 +1,82 @@
+#pragma once
+/// @file pictures.hpp
+/// The pictures of a simulation run (issue 6): time-lapse deformation images (the paper's
+/// Figs. 5 and 8a), 3-D frames, plots of the histories (Figs. 4, 6, 7, 8b, eigenvalue tracks)
+/// and a ParaView series. Built from plain run data: the dynamics never sees the renderer and
+/// the renderer never sees the dynamics; this file is where the two meet.
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "scole/core/types.hpp"
+#include "scole/model/spacecraft.hpp"
+
+namespace scole::sim {
+
+/// The structure's motion under one actuation scheme, sampled at the run's output times.
+struct SchemeMotion {
+  std::string scheme;            ///< "shuttle", "distributed", "ten_actuators" or the user's name
+  std::vector<double> times;     ///< [s], increasing
+  /// Rigid reference attitude at each time: body frame -> the frame the pictures are drawn in
+  /// (the pre-maneuver body frame), the zero-order rotation theta(t) about the maneuver axis.
+  std::vector<Mat3> attitude;
+  /// Rigid reference position of the body frame's origin O at each time (pre-maneuver body
+  /// frame) [length]; zero for rotations about O.
+  std::vector<Vec3> origin;
+  /// Elastic displacements relative to the rigid reference at each time: size
+  /// spacecraft.num_full() (6 per mesh node: 3 translations, 3 rotations, body axes; then the
+  /// body's 6), the first-order perturbation x mapped by Spacecraft::T() [length, rad].
+  std::vector<Vec> displacement;
+};
+
+/// Histories to plot (one entry per output time unless said otherwise).
+struct PlotData {
+  std::string length_unit, force_unit;  ///< the model's unit names (e.g. "ft", "lb")
+  // The maneuver (Fig. 4): theta [rad], rate [rad/s], acceleration [rad/s^2], moment [force length].
+  std::vector<double> time, theta, rate, accel, moment;
+  struct Scheme {
+    std::string scheme;
+    std::vector<double> energy;  ///< vibration energy (Fig. 6) [force length]
+    /// Modal forces summed over the flexible modes (Fig. 8b): the sum over modes of the
+    /// tangential, centrifugal and control (actuator) generalised forces [force length^0.5 ...
+    /// in mass-normalised modal units]. May be empty.
+    std::vector<double> tangential, centrifugal, control;
+  };
+  std::vector<Scheme> schemes;
+  /// Force distribution over the structure (Fig. 7): the distributed actuation's nodal force
+  /// per unit angular acceleration, body frame, one per mesh node [force / (rad/s^2)]. May be empty.
+  std::vector<Vec3> force_distribution;
+  /// Frozen eigenvalues (Tables 5-6): rows = eigen_times, columns = modes. May be empty.
+  std::vector<double> eigen_times;
+  Mat eigen_real_parts, eigen_frequencies_hz;
+};
+
+/// What to draw (the `output:` section of a scenario, docs/config.md).
+struct PicturesConfig {
+  bool plots = true;  ///< PNG plots of every history present in PlotData
+  struct Timelapse {
+    std::vector<double> times;          ///< instants [s]; empty: no time-lapse
+    double amplification = 10;          ///< FACT, printed on the image
+    Vec3 view = Vec3::UnitX();          ///< view direction (the paper's: along x0, from behind)
+    Vec3 up = -Vec3::UnitZ();           ///< image's up direction (body frame)
+    int width = 480, height = 640;      ///< one instant [px]
+  } timelapse;
+  struct Frames {
+    std::vector<double> times;          ///< 3-D perspective frames at these instants; empty: none
+    double amplification = 10;
+    int width = 1024, height = 768;
+  } frames;
+  bool paraview = false;                ///< DIR/motion-<scheme>.pvd + .vtp files
+};
+
+/// A file of the run's results: name in the output directory, content (text or PNG bytes).
+using NamedFile = std::pair<std::string, std::string>;
+
+/// Every picture the config asks for, as files: timelapse-<scheme>.png (composite) and
+/// timelapse-<scheme>-t<time>.png, frame-<scheme>-<k>.png, plot-*.png, motion-<scheme>.pvd
+/// and its .vtp files. Throws InputError for bad options (a time outside the run, a bad size).
+std::vector<NamedFile> MakePictures(const PicturesConfig& config, const model::Spacecraft& spacecraft,
+                                    const std::vector<SchemeMotion>& motions, const PlotData& data);
+
+}  // namespace scole::sim
