@@ -1,5 +1,6 @@
 # One library per module; lower modules never link higher ones:
-#   core <- math <- fe <- model <- io <- sim ; scole::scole is the umbrella.
+#   core <- math <- fe <- model <- io <- sim ; model <- maneuver <- sim;
+#   model, integrate <- dynamics <- sim ; scole::scole is the umbrella.
 #   render (scene, OSMesa renderer, plots, VTK series) depends on core only.
 configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in
                ${PROJECT_BINARY_DIR}/include/scole/version.hpp @ONLY)
@@ -28,7 +29,7 @@ scole_module(model SOURCES model/spacecraft.cpp model/statics.cpp model/modes.cp
              DEPS scole::fe)
 scole_module(dynamics SOURCES dynamics/inertia_integrals.cpp dynamics/flexible_body.cpp dynamics/nonlinear_free.cpp dynamics/nonlinear_lab.cpp dynamics/linearize.cpp dynamics/first_order.cpp
              DEPS scole::model scole::integrate)
-scole_module(maneuver SOURCES maneuver/profile.cpp DEPS scole::core)
+scole_module(maneuver SOURCES maneuver/profile.cpp maneuver/actuation.cpp DEPS scole::model)
 scole_module(io SOURCES io/yaml_reader.cpp io/model_file.cpp io/urdf_reader.cpp io/json.cpp
              DEPS scole::model PRIVATE_DEPS yaml-cpp::yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge)
 scole_module(sim SOURCES sim/scenario_file.cpp sim/modal_job.cpp sim/simulation_job.cpp

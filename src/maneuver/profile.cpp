@@ -29,14 +29,17 @@ AxisState Phase(const AxisState& s, double c, double tau, double I, double lambd
 
 }  // namespace
 
-BangBang::BangBang(double inertia, double angle, double max_moment, double lambda)
-    : I_(inertia), angle_(std::abs(angle)), Mmax_(max_moment), lambda_(lambda), sign_(angle < 0 ? -1.0 : 1.0) {
-  if (!(inertia > 0 && max_moment > 0 && lambda >= 0 && angle != 0))
-    throw InputError({}, "maneuver", "bang-bang needs inertia > 0, max_moment > 0, lambda >= 0, angle != 0");
+BangBang::BangBang(double inertia, double angle, double max_moment, double lambda, double sample_period)
+    : I_(inertia), angle_(std::abs(angle)), Mmax_(max_moment), lambda_(lambda), sign_(angle < 0 ? -1.0 : 1.0),
+      Ts_(sample_period) {
+  if (!(inertia > 0 && max_moment > 0 && lambda >= 0 && angle != 0 && sample_period >= 0))
+    throw InputError({}, "maneuver",
+                     "bang-bang needs inertia > 0, max_moment > 0, lambda >= 0, angle != 0, sample_period >= 0");
   const double T = 2 * std::sqrt(angle_ * I_ / Mmax_);  // ideal rest-to-rest time
   if (lambda_ <= 0) {
     t1_ = 0.5 * T;
     t2_ = tf_ = T;
+    Sample();
     return;
   }
   // Newton on (theta(tf) - angle, theta'(tf), M(tf)) in (t1, t2, tf); the lag delays every
@@ -63,6 +66,25 @@ BangBang::BangBang(double inertia, double angle, double max_moment, double lambd
   t1_ = x[0];
   t2_ = x[1];
   tf_ = x[2];
+  Sample();
+}
+
+void BangBang::Sample() {
+  if (Ts_ <= 0) return;
+  auto late = [this](double t) { return std::ceil(t / Ts_ - 1e-9) * Ts_; };  // first instant at or after t
+  t1_ = late(t1_);
+  t2_ = late(t2_);
+  tf_ = late(tf_);
+}
+
+AxisState BangBang::final_error() const {
+  AxisState s = Propagate(tf_, t1_, t2_, tf_);
+  if (Ts_ <= 0) return AxisState{};  // exact by construction (Newton residue below 1e-10)
+  s.angle = sign_ * (s.angle - angle_);
+  s.rate *= sign_;
+  s.accel *= sign_;
+  s.moment *= sign_;
+  return s;
 }
 
 AxisState BangBang::Propagate(double t, double t1, double t2, double tf) const {
@@ -73,16 +95,14 @@ AxisState BangBang::Propagate(double t, double t1, double t2, double tf) const {
     if (t <= edges[p + 1]) return Phase(s, c[p], t - edges[p], I_, lambda_);
     s = Phase(s, c[p], edges[p + 1] - edges[p], I_, lambda_);
   }
-  // After tf: at rest (M(tf) = 0 and the command is off).
-  AxisState rest = s;
-  rest.angle += rest.rate * (t - tf);
-  rest.accel = rest.moment / I_;
-  return rest;
+  // After tf the command is off: at rest for continuous switching (M(tf) = 0); with
+  // discrete-time switching the moment left at tf decays through the actuator.
+  return Phase(s, 0.0, t - tf, I_, lambda_);
 }
 
 AxisState BangBang::At(double t) const {
   AxisState s = Propagate(std::max(t, 0.0), t1_, t2_, tf_);
-  if (t >= tf_) {  // exactly at rest at the target: clear the Newton residue
+  if (t >= tf_ && Ts_ <= 0) {  // exactly at rest at the target: clear the Newton residue
     s.angle = angle_;
     s.rate = s.accel = s.moment = 0;
   }

@@ -67,9 +67,88 @@ PaperReference LoadReference(const std::string& path, const model::ModelSpec& mo
 
 }  // namespace
 
+namespace {
+
+// A direction: x, y, z, -x, -y, -z or a non-zero vector; returned unit.
+Vec3 Direction(const YamlReader& r) {
+  if (r.node().IsScalar()) {
+    const std::string a = r.AsChoice({"x", "y", "z", "-x", "-y", "-z"});
+    const double sign = a[0] == '-' ? -1.0 : 1.0;
+    const char c = a.back();
+    return sign * (c == 'x' ? Vec3::UnitX() : c == 'y' ? Vec3::UnitY() : Vec3::UnitZ());
+  }
+  const Vec3 v = r.AsVec3();
+  if (v.norm() == 0) r.Fail("zero direction", "[0, 0, 0]", "a non-zero vector or x, y, z, -x, -y, -z");
+  return v.normalized();
+}
+
+// actuation: {schemes: [{name, type: shuttle|distributed|discrete, shuttle_actuators, actuators}]}
+ActuationConfig ReadActuation(const YamlReader& r, const Scenario& s) {
+  r.ExpectMap({"schemes"});
+  const YamlReader list = r["schemes"];
+  list.ExpectSequence();
+  if (list.size() == 0 || list.size() > 20) list.Fail("1 to 20 schemes", std::to_string(list.size()));
+  ActuationConfig a;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YamlReader e = list.At(i);
+    e.ExpectMap({"name", "type", "shuttle_actuators", "actuators"});
+    maneuver::SchemeSpec sc;
+    sc.name = e["name"].AsString();
+    for (const auto& prev : a.schemes)
+      if (prev.name == sc.name) e["name"].Fail("duplicate scheme name", sc.name, "a name used once");
+    const std::string t = e["type"].AsChoice({"shuttle", "distributed", "discrete"});
+    sc.type = t == "shuttle"       ? maneuver::SchemeSpec::Type::kShuttle
+              : t == "distributed" ? maneuver::SchemeSpec::Type::kDistributed
+                                   : maneuver::SchemeSpec::Type::kDiscrete;
+    if (sc.type != maneuver::SchemeSpec::Type::kDiscrete) {
+      for (const char* k : {"shuttle_actuators", "actuators"})
+        if (e.Has(k)) e[k].Fail("only for type: discrete", "", "remove the key");
+    } else {
+      using A = maneuver::Actuator;
+      if (e.Get("shuttle_actuators", false))  // three forces at O and three moments on the body
+        for (int k = 0; k < 6; ++k)
+          sc.actuators.push_back({std::string(k < 3 ? "shuttle_f" : "shuttle_m") + "xyz"[k % 3],
+                                  k < 3 ? A::Kind::kForce : A::Kind::kMoment, Vec3::Zero(), Vec3::Unit(k % 3)});
+      if (e.Has("actuators")) {
+        const YamlReader al = e["actuators"];
+        al.ExpectSequence();
+        for (std::size_t j = 0; j < al.size(); ++j) {
+          const YamlReader u = al.At(j);
+          u.ExpectMap({"name", "point", "force", "moment"});
+          A act;
+          if (u.Has("force") == u.Has("moment")) u.Fail("an actuator has either 'force' or 'moment'", "", "force: DIRECTION at a point, or moment: AXIS");
+          act.kind = u.Has("force") ? A::Kind::kForce : A::Kind::kMoment;
+          act.direction = Direction(u[u.Has("force") ? "force" : "moment"]);
+          if (act.kind == A::Kind::kForce) {
+            const std::string p = u["point"].AsString();
+            const model::PointSpec* ps = s.model.FindPoint(p);
+            if (!ps) u["point"].Fail("unknown point", p, "a name under the model's 'points'");
+            act.point = ps->x;
+          } else if (u.Has("point")) {
+            u["point"].Fail("a moment acts on the reference body as a whole", "", "remove 'point'");
+          }
+          act.name = u.Get("name", sc.name + "_" + std::to_string(j));
+          sc.actuators.push_back(act);
+        }
+      }
+      if (sc.actuators.empty()) e.Fail("a discrete scheme needs actuators", "", "shuttle_actuators: true and/or actuators: [...]");
+    }
+    if (sc.type != maneuver::SchemeSpec::Type::kShuttle &&
+        (s.environment.type != EnvironmentType::kSpace || !s.simulation ||
+         s.simulation->equations == SimulationConfig::Equations::kNonlinear))
+      e["type"].Fail("forces on the appendage are built for the free-space first-order equations", t,
+                     "shuttle, or environment.type: space with simulation.equations: first_order or quasi_modal");
+    a.schemes.push_back(sc);
+  }
+  if (s.maneuver.type == ManeuverConfig::Type::kNone) r.Fail("actuation schemes need a maneuver");
+  return a;
+}
+
+}  // namespace
+
 Scenario LoadScenario(const std::string& path) {
   const YamlReader root = YamlReader::Load(path);
-  root.ExpectMap({"model", "environment", "modes", "reference", "simulation", "maneuver"});
+  root.ExpectMap({"model", "environment", "modes", "reference", "simulation", "maneuver", "actuation"});
   Scenario s;
   s.file = path;
   const YamlReader mr = root["model"];
@@ -204,25 +283,30 @@ Scenario LoadScenario(const std::string& path) {
   }
   if (root.Has("maneuver")) {
     const YamlReader r = root["maneuver"];
-    r.ExpectMap({"type", "axis", "angle_deg", "max_moment", "actuator_rate", "duration", "about", "table"});
+    r.ExpectMap({"type", "motion", "axis", "angle_deg", "distance", "max_moment", "max_force", "actuator_rate",
+                 "sample_period", "duration", "about", "table"});
     ManeuverConfig& m = s.maneuver;
+    if (r.Has("motion")) m.translation = r["motion"].AsChoice({"rotation", "translation"}) == "translation";
     const std::string t = r["type"].AsChoice({"none", "bang_bang", "cycloid", "table"});
     m.type = t == "none"        ? ManeuverConfig::Type::kNone
              : t == "bang_bang" ? ManeuverConfig::Type::kBangBang
              : t == "cycloid"   ? ManeuverConfig::Type::kCycloid
                                 : ManeuverConfig::Type::kTable;
     if (m.type != ManeuverConfig::Type::kNone) {
-      const YamlReader ax = r["axis"];
-      if (ax.node().IsScalar()) {
-        const std::string a = ax.AsChoice({"x", "y", "z"});
-        m.axis = a == "x" ? Vec3::UnitX() : a == "y" ? Vec3::UnitY() : Vec3::UnitZ();
-      } else {
-        m.axis = ax.AsVec3();
-        if (m.axis.norm() == 0) ax.Fail("zero axis", "", "a non-zero vector or x, y, z");
-        m.axis.normalize();
-      }
+      m.axis = Direction(r["axis"]);
       constexpr double kDeg = 3.14159265358979323846 / 180;
-      if (m.type == ManeuverConfig::Type::kTable) {
+      if (m.translation && m.type == ManeuverConfig::Type::kTable)
+        r["type"].Fail("a translation is bang_bang or cycloid", "table", "bang_bang or cycloid");
+      if (m.translation) {  // Eq. 61: the same profiles in distance and force
+        m.angle = r["distance"].AsDouble();
+        if (m.angle == 0) r["distance"].Fail("zero distance", "0", "a non-zero distance");
+        for (const char* k : {"angle_deg", "max_moment"})
+          if (r.Has(k)) r[k].Fail("a translation has distance and max_force", "", "distance, max_force");
+      } else if (r.Has("distance") || r.Has("max_force")) {
+        r[r.Has("distance") ? "distance" : "max_force"].Fail("only for motion: translation", "", "angle_deg, max_moment");
+      }
+      if (m.translation) {
+      } else if (m.type == ManeuverConfig::Type::kTable) {
         // Rows [time s, angle deg], times strictly increasing.
         const YamlReader tab = r["table"];
         tab.ExpectSequence();
@@ -244,8 +328,9 @@ Scenario LoadScenario(const std::string& path) {
       }
       if (m.type == ManeuverConfig::Type::kTable) {
       } else if (m.type == ManeuverConfig::Type::kBangBang) {
-        m.max_moment = r["max_moment"].Positive();
+        m.max_moment = r[m.translation ? "max_force" : "max_moment"].Positive();
         if (r.Has("actuator_rate")) m.actuator_rate = r["actuator_rate"].Positive(true);
+        if (r.Has("sample_period")) m.sample_period = r["sample_period"].Positive();
       } else {
         m.duration = r["duration"].Positive();
       }
@@ -257,8 +342,13 @@ Scenario LoadScenario(const std::string& path) {
       if (m.about != "center_of_mass" && !s.model.FindPoint(m.about))
         r["about"].Fail("unknown point", m.about, "center_of_mass or a name under the model's 'points'");
     }
+    if (r.Has("sample_period") && m.type != ManeuverConfig::Type::kBangBang)
+      r["sample_period"].Fail("discrete-time switching is a bang-bang option", "", "type: bang_bang");
+    if (m.translation && s.environment.type == EnvironmentType::kLaboratory)
+      r["motion"].Fail("the hanging article only turns about its joint", "translation", "rotation");
     if (!s.simulation) r.Fail("a maneuver needs a 'simulation' section");
   }
+  if (root.Has("actuation")) s.actuation = ReadActuation(root["actuation"], s);
   if (root.Has("reference")) {
     const YamlReader r = root["reference"];
     const std::string ref_file = io::detail::Resolve(path, r.AsString());

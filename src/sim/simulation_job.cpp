@@ -15,7 +15,9 @@
 #include "scole/dynamics/linearize.hpp"
 #include "scole/dynamics/nonlinear_lab.hpp"
 #include "scole/model/statics.hpp"
+#include "scole/maneuver/actuation.hpp"
 #include "scole/maneuver/profile.hpp"
+#include "scole/sim/pictures.hpp"
 
 namespace scole::sim {
 namespace {
@@ -23,12 +25,21 @@ namespace {
 using detail::Fmt;
 
 // The zero-order motion: rotation theta(t) about axis e through point P (body frame).
+// Translation (Eq. 61): theta is the distance travelled along e, no rotation.
 struct Reference {
   std::unique_ptr<maneuver::RotationProfile> profile;
   Vec3 e = Vec3::UnitX(), P = Vec3::Zero();
+  bool translation = false;
   maneuver::AxisState At(double t) const { return profile ? profile->At(t) : maneuver::AxisState{}; }
   void Motion(double t, dynamics::ReferenceMotion& r) const {
     const maneuver::AxisState a = At(t);
+    if (translation) {
+      r.w.setZero();
+      r.dw.setZero();
+      r.V = a.rate * e;
+      r.dV = a.accel * e;
+      return;
+    }
     r.w = a.rate * e;
     r.dw = a.accel * e;
     r.V = -r.w.cross(P);  // O turns about P
@@ -66,10 +77,16 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
   ref.e = m.axis;
   ref.P = (m.about == "center_of_mass") ? mp.center_of_mass : s.model.FindPoint(m.about)->x;
   if (lab) ref.P = sc.pivot();  // the joint B (placed by the model's suspension)
-  const double I_axis = m.axis.dot(mp.InertiaAbout(ref.P) * m.axis);
-  if (m.type == ManeuverConfig::Type::kBangBang)
-    ref.profile = std::make_unique<maneuver::BangBang>(I_axis, m.angle, m.max_moment, m.actuator_rate);
-  else if (m.type == ManeuverConfig::Type::kCycloid)
+  ref.translation = m.translation;
+  // The rigid inertia the profile drives: about the axis through P, or the mass (translation).
+  const double I_axis = m.translation ? mp.mass : m.axis.dot(mp.InertiaAbout(ref.P) * m.axis);
+  const maneuver::BangBang* bang = nullptr;
+  if (m.type == ManeuverConfig::Type::kBangBang) {
+    auto b = std::make_unique<maneuver::BangBang>(I_axis, m.angle, m.max_moment, m.actuator_rate, m.sample_period);
+    bang = b.get();
+    ref.profile = std::move(b);
+  }
+  if (m.type == ManeuverConfig::Type::kCycloid)
     ref.profile = std::make_unique<maneuver::Cycloid>(I_axis, m.angle, m.duration);
   else if (m.type == ManeuverConfig::Type::kTable)
     ref.profile = std::make_unique<maneuver::TableProfile>(I_axis, m.table_time, m.table_angle);
@@ -89,26 +106,33 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
   const int steps = std::max(1, static_cast<int>(std::round(t_end / c.output_step)));
   for (int i = 1; i <= steps; ++i) times.push_back(t_end * i / steps);
 
-  std::ostringstream csv;
-  csv << "time [s],theta_ref [rad],rate_ref [rad/s],moment_ref [" << s.model.units.force << " "
-      << s.model.units.length << "],vibration energy [" << s.model.units.force << " " << s.model.units.length << "]";
   const bool nonlinear = c.equations == SimulationConfig::Equations::kNonlinear;
-  if (nonlinear) csv << ",total energy [" << s.model.units.force << " " << s.model.units.length << "]"
-                     << (lab ? ",|w_B| [" + s.model.units.length + "]" : std::string(",|H| [angular momentum]"));
-  csv << "\n";
-  double e_final = 0, e_peak = 0, dE = 0, dH = 0, peak_rate = 0;
-  auto row = [&](double t, double evib, double etot, double H) {
-    const maneuver::AxisState a = ref.At(t);
-    peak_rate = std::max(peak_rate, std::abs(a.rate));
-    csv << Fmt("%.6g", t) << "," << Fmt("%.10g", a.angle) << "," << Fmt("%.10g", a.rate) << ","
-        << Fmt("%.8g", a.moment) << "," << Fmt("%.8g", evib);
-    if (nonlinear) csv << "," << Fmt("%.12g", etot) << "," << Fmt("%.12g", H);
-    csv << "\n";
-    e_final = evib;
-    e_peak = std::max(e_peak, evib);
-    if (progress) progress(t, t_end);
+  // The actuation schemes compared on this maneuver (one integration each); "shuttle" alone
+  // when none is configured. The nonlinear and linearised orbit/laboratory runs are shuttle-only.
+  std::vector<maneuver::SchemeSpec> schemes = s.actuation.schemes;
+  if (schemes.empty()) schemes.push_back({"shuttle", maneuver::SchemeSpec::Type::kShuttle, {}});
+  // What every run records at each output time, per scheme (index `cur`).
+  struct SchemeRecord {
+    std::vector<double> energy, control;  // vibration energy; RSS modal force of the actuators
+    double max_defl = 0, max_rot = 0;     // validity guard
+    double peak_command = 0;              // discrete: largest |u_j|
+    std::vector<std::pair<std::string, double>> peak_commands;
+    SchemeMotion motion;                  // for the pictures
   };
-
+  std::vector<SchemeRecord> rec(schemes.size());
+  std::size_t cur = 0;
+  std::vector<double> out_t, tot_energy, momentum, tangential, centrifugal;
+  double dE = 0, dH = 0, peak_rate = 0;
+  auto row = [&](double t, double evib, double etot, double H) {
+    if (cur == 0) {
+      out_t.push_back(t);
+      tot_energy.push_back(etot);
+      momentum.push_back(H);
+      peak_rate = std::max(peak_rate, std::abs(ref.At(t).rate));
+    }
+    rec[cur].energy.push_back(evib);
+    if (progress) progress(t + cur * t_end, t_end * schemes.size());
+  };
   integrate::IntegrationResult res;
   integrate::CvodeStats stats;
   double setup = 0;  // building the equations (modes, projections), before integration
@@ -116,7 +140,7 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
   // Validity guard: the largest elastic translation and rotation of any appendage node over
   // the run, from the FE coordinates q (the equations assume both small).
   const SpMat Pq = sc.T_deform().middleCols(sc.q_offset(), sc.num_q());
-  double max_defl = 0, max_rot = 0, span = 0;
+  double span = 0;
   for (int i = 0; i < sc.mesh().num_nodes(); ++i)
     if (sc.roles()[i] == model::NodeRole::kAppendage) span = std::max(span, (sc.mesh().nodes[i] - sc.pivot()).norm());
   Vec u_full(sc.num_full());
@@ -124,8 +148,8 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
     u_full = Pq * q_fe;
     for (int i = 0; i < sc.mesh().num_nodes(); ++i) {
       if (sc.roles()[i] != model::NodeRole::kAppendage) continue;
-      max_defl = std::max(max_defl, u_full.segment<3>(6 * i).norm());
-      max_rot = std::max(max_rot, u_full.segment<3>(6 * i + 3).norm());
+      rec[cur].max_defl = std::max(rec[cur].max_defl, u_full.segment<3>(6 * i).norm());
+      rec[cur].max_rot = std::max(rec[cur].max_rot, u_full.segment<3>(6 * i + 3).norm());
     }
   };
   auto vib = [&](const Eigen::Ref<const Vec>& q, const Eigen::Ref<const Vec>& qd) {
@@ -443,25 +467,27 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
     });
     stats = cv.stats();
   } else {
+    // Free space, first-order (Eq. 50) or quasi-modal (Eq. 67): one integration per actuation
+    // scheme, the scheme's elastic forces Q_1 = H g(t) added to the disturbance (actuation.hpp).
     std::unique_ptr<dynamics::LinearizedEquations> eq;
     std::unique_ptr<dynamics::QuasiModal> quasi;
-    const dynamics::QuasiModal* qm = nullptr;
     std::unique_ptr<dynamics::FirstOrderFree> full;
-    if (c.equations == SimulationConfig::Equations::kFirstOrder) {
-      // Single-axis affine form too: its exact Jacobian lets BDF reuse one LU for many steps.
-      full = std::make_unique<dynamics::FirstOrderFree>(ii, stiff, c.damping_ratio);
-      eq = std::make_unique<dynamics::SingleAxisLinear>(*full, ref.e, -ref.e.cross(ref.P));
-    } else {
+    full = std::make_unique<dynamics::FirstOrderFree>(ii, stiff, c.damping_ratio);
+    if (c.equations == SimulationConfig::Equations::kQuasiModal)
       quasi = std::make_unique<dynamics::QuasiModal>(ii, stiff, c.modes > 0 ? c.modes : 20, c.damping_ratio);
-      qm = quasi.get();
-      // The maneuver is a rotation about a fixed body axis through a fixed point: the reduced
-      // matrices are affine in (rate, acceleration, rate^2), extracted once (first_order.hpp).
-      eq = std::make_unique<dynamics::SingleAxisLinear>(*quasi, ref.e, -ref.e.cross(ref.P));
-    }
+    // The maneuver is a rotation about a fixed body axis through a fixed point (or a
+    // translation): the matrices are affine in (rate, acceleration, rate^2), extracted once
+    // (first_order.hpp); at full order the exact Jacobian lets BDF reuse one LU for many steps.
+    const Vec3 e_rot = m.translation ? Vec3::Zero() : ref.e;
+    const Vec3 v_lin = m.translation ? ref.e : Vec3(-ref.e.cross(ref.P));
+    if (quasi)
+      eq = std::make_unique<dynamics::SingleAxisLinear>(*quasi, e_rot, v_lin);
+    else
+      eq = std::make_unique<dynamics::SingleAxisLinear>(*full, e_rot, v_lin);
+    const auto* sa = static_cast<const dynamics::SingleAxisLinear*>(eq.get());
     dof = eq->dof();
-    if (!c.eigen_times.empty()) {
-      // Frozen eigenvalues of the integrated equations at the requested instants (Tables 5-6).
-      const auto* sa = static_cast<const dynamics::SingleAxisLinear*>(eq.get());
+    const int N = dof;
+    if (!c.eigen_times.empty())  // frozen eigenvalues of the integrated equations (Tables 5-6)
       eigen_history(
           [&](double t, Mat& M, Mat& G, Mat& K) {
             dynamics::ReferenceMotion r;
@@ -469,30 +495,82 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
             M = sa->M();
             sa->Matrices(r, G, K);
           },
-          eq->dof());
+          N);
+    // Modal forces (Fig. 8b) on the pre-maneuver flexible modes: X_q^T Q, root-sum-square.
+    const Mat Xmodes = quasi ? quasi->X() : dynamics::QuasiModal(ii, stiff, c.modes > 0 ? c.modes : 20).X();
+    const Mat Xf = Xmodes.bottomRows(ii.n).rightCols(Xmodes.cols() - 6);
+    // Vibration energy and the map to the nodal displacements, in the integrated coordinates.
+    const Mat Xq = quasi ? Mat(quasi->X().bottomRows(ii.n)) : Mat();
+    Mat Kv, Mv;
+    if (quasi) {
+      Kv = Xq.transpose() * (ii.K_A * Xq);
+      Mv = Xq.transpose() * (ii.M_A * Xq);
     }
-    dynamics::FirstOrderOde ode(*eq, [&](double t, dynamics::ReferenceMotion& r) { ref.Motion(t, r); }, true);
+    auto to_rigid_accel = [](const dynamics::ReferenceMotion& r) {
+      return maneuver::RigidAcceleration{r.dV + r.w.cross(r.V), r.w, r.dw};
+    };
     setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    integrate::CvodeIntegrator cv(ode, co);
-    const int N = eq->dof();
-    row(0, 0, 0, 0);
-    // Quasi-modal: the vibration energy in the modal coordinates, X_q^T K_A X_q and X_q^T M_A X_q.
-    Mat Ku, Mu, Xq_modes;
-    if (qm) {
-      Xq_modes = qm->X().bottomRows(ii.n);
-      Ku = Xq_modes.transpose() * (ii.K_A * Xq_modes);
-      Mu = Xq_modes.transpose() * (ii.M_A * Xq_modes);
+    for (cur = 0; cur < schemes.size(); ++cur) {
+      const maneuver::Actuation act(sc, schemes[cur]);
+      // Q_1 in the integrated coordinates: rows 6.. at full order, X_q^T Q_1 quasi-modally.
+      Mat Hx = Mat::Zero(N, 12);
+      if (quasi) Hx = Xq.transpose() * act.H();
+      else Hx.bottomRows(ii.n) = act.H();
+      const Mat Hf = Xf.transpose() * act.H();
+      Eigen::Matrix<double, 12, 1> g;
+      dynamics::FirstOrderOde ode(
+          *eq, [&](double t, dynamics::ReferenceMotion& r) { ref.Motion(t, r); }, true,
+          [&](double t, const Eigen::Ref<const Vec>&, Eigen::Ref<Vec> f) {
+            dynamics::ReferenceMotion r;
+            ref.Motion(t, r);
+            g = act.Basis(to_rigid_accel(r));
+            f.noalias() += Hx * g;
+          });
+      integrate::CvodeIntegrator cv(ode, co);
+      SchemeRecord& R = rec[cur];
+      R.motion.scheme = schemes[cur].name;
+      auto record = [&](double t, const Vec& y) {
+        Vec x_full;
+        if (quasi) {
+          row(t, 0.5 * y.head(N).dot(Kv * y.head(N)) + 0.5 * y.tail(N).dot(Mv * y.tail(N)), 0, 0);
+          x_full = quasi->Expand(y.head(N));
+        } else {
+          row(t, vib(y.segment(6, ii.n), y.segment(N + 6, ii.n)), 0, 0);
+          x_full = y.head(N);
+        }
+        track(x_full.tail(ii.n));
+        dynamics::ReferenceMotion r;
+        ref.Motion(t, r);
+        const Eigen::Matrix<double, 12, 1> gt = act.Basis(to_rigid_accel(r));
+        R.control.push_back((Hf * gt).norm());
+        if (cur == 0) {
+          const std::array<Vec, 3> parts = full->DisturbanceParts(r);
+          tangential.push_back((Xf.transpose() * (parts[0] + parts[1])).norm());
+          centrifugal.push_back((Xf.transpose() * parts[2]).norm());
+        }
+        if (act.U().size()) {
+          const Vec u = act.U() * gt;
+          if (R.peak_commands.empty())
+            for (const auto& a : schemes[cur].actuators) R.peak_commands.emplace_back(a.name, 0.0);
+          for (int k = 0; k < u.size(); ++k)
+            R.peak_commands[k].second = std::max(R.peak_commands[k].second, std::abs(u[k]));
+        }
+        const maneuver::AxisState a = ref.At(t);
+        R.motion.times.push_back(t);
+        R.motion.attitude.push_back(m.translation ? Mat3::Identity() : Mat3(Eigen::AngleAxisd(a.angle, ref.e)));
+        R.motion.origin.push_back(m.translation ? Vec3(a.angle * ref.e) : Vec3(ref.P - Eigen::AngleAxisd(a.angle, ref.e) * ref.P));
+        R.motion.displacement.push_back(sc.T() * x_full);
+      };
+      record(0, Vec::Zero(ode.size()));
+      res = cv.Integrate(0, Vec::Zero(ode.size()), times, record);
+      if (!res.ok) break;
+      const integrate::CvodeStats st = cv.stats();
+      stats.steps += st.steps;
+      stats.rhs_evals += st.rhs_evals;
+      stats.jac_evals += st.jac_evals;
+      stats.lin_setups += st.lin_setups;
     }
-    res = cv.Integrate(0, Vec::Zero(ode.size()), times, [&](double t, const Vec& y) {
-      if (qm) {
-        row(t, 0.5 * y.head(N).dot(Ku * y.head(N)) + 0.5 * y.tail(N).dot(Mu * y.tail(N)), 0, 0);
-        track(Xq_modes * y.head(N));
-      } else {
-        row(t, vib(y.segment(6, ii.n), y.segment(N + 6, ii.n)), 0, 0);
-        track(y.segment(6, ii.n));
-      }
-    });
-    stats = cv.stats();
+    cur = 0;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (!res.ok)
@@ -519,21 +597,49 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
   js["solver"]["method"] = c.method;
   js["solver"]["rtol"] = c.rtol;
   js["solver"]["atol"] = c.atol;
-  j["energy"]["final"] = e_final;
-  j["energy"]["peak"] = e_peak;
+  // Per scheme: final and peak vibration energy, actuator peaks (discrete schemes).
+  for (std::size_t k = 0; k < schemes.size(); ++k) {
+    const SchemeRecord& R = rec[k];
+    const std::string& name = schemes[k].name;
+    j["energy"]["final"][name] = R.energy.empty() ? 0.0 : R.energy.back();
+    j["energy"]["peak"][name] = R.energy.empty() ? 0.0 : *std::max_element(R.energy.begin(), R.energy.end());
+    j["actuation"][name]["type"] = maneuver::ToString(schemes[k].type);
+    for (const auto& [an, v] : R.peak_commands) j["actuation"][name]["peak_commands"][an] = v;
+  }
   if (ref.profile) {
     j["maneuver"]["final_time"] = t_man;
     j["maneuver"]["switch_times"] = ref.profile->switch_times();
     j["maneuver"]["peak_rate"] = peak_rate;
-    j["maneuver"]["inertia_about_axis"] = I_axis;
+    j["maneuver"]["motion"] = m.translation ? "translation" : "rotation";
+    j["maneuver"][m.translation ? "mass" : "inertia_about_axis"] = I_axis;
+    if (bang && m.sample_period > 0) {
+      const maneuver::AxisState err = bang->final_error();
+      j["maneuver"]["sample_period"] = m.sample_period;
+      j["maneuver"]["final_error"] = err.angle;  // overshoot past the target [rad or length]
+      j["maneuver"]["final_rate"] = err.rate;    // residual rate, kept after final_time
+    }
   } else if (nonlinear) {
     j["conservation"]["energy_rel_drift"] = dE;
     if (!lab) j["conservation"]["momentum_rel_drift"] = dH;  // gravity and the ceiling act in the lab
   }
   // Small-motion range: elastic rotations of 0.1 rad (the linear kinematics u = Phi q err by
   // ~theta^2/6 = 0.2 %) or deflections of 5 % of the appendage's span.
+  // Over all schemes, and per scheme under validity.by_scheme.
   constexpr double kMaxRotation = 0.1, kMaxDeflectionShare = 0.05;
-  const bool small = max_rot <= kMaxRotation && max_defl <= kMaxDeflectionShare * span;
+  double max_defl = 0, max_rot = 0;
+  std::string outside;  // schemes outside the range
+  for (std::size_t k = 0; k < schemes.size(); ++k) {
+    const SchemeRecord& R = rec[k];
+    const bool ok = R.max_rot <= kMaxRotation && R.max_defl <= kMaxDeflectionShare * span;
+    io::Json& v = j["validity"]["by_scheme"][schemes[k].name];
+    v["max_deflection"] = R.max_defl;
+    v["max_rotation_rad"] = R.max_rot;
+    v["small_motion"] = ok;
+    if (!ok) outside += (outside.empty() ? "" : ", ") + schemes[k].name;
+    max_defl = std::max(max_defl, R.max_defl);
+    max_rot = std::max(max_rot, R.max_rot);
+  }
+  const bool small = outside.empty();
   j["validity"]["max_deflection"] = max_defl;
   j["validity"]["max_rotation_rad"] = max_rot;
   j["validity"]["span"] = span;
@@ -559,13 +665,17 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
   }
   rep << orbit_report;
   if (!small)
-    rep << "warning: the elastic motion leaves the small-motion range the equations assume: deflection "
+    rep << "warning: the elastic motion (" << outside << ") leaves the small-motion range the equations assume: deflection "
         << Fmt("%.3g", max_defl) << " " << s.model.units.length << " (" << Fmt("%.1f", 100 * max_defl / span)
         << " % of the " << Fmt("%.4g", span) << "-" << s.model.units.length << " span; limit "
         << Fmt("%.0f", 100 * kMaxDeflectionShare) << " %), rotation " << Fmt("%.3g", max_rot) << " rad (limit "
         << Fmt("%.2g", kMaxRotation) << ")\n";
-  rep << "vibration energy: final " << Fmt("%.6g", e_final) << ", peak " << Fmt("%.6g", e_peak) << " ["
-      << s.model.units.force << " " << s.model.units.length << "]\n";
+  const std::string energy_unit = s.model.units.force + " " + s.model.units.length;
+  for (std::size_t k = 0; k < schemes.size(); ++k)
+    rep << "vibration energy" << (schemes.size() > 1 ? " (" + schemes[k].name + ")" : std::string()) << ": final "
+        << Fmt("%.6g", rec[k].energy.empty() ? 0.0 : rec[k].energy.back()) << ", peak "
+        << Fmt("%.6g", rec[k].energy.empty() ? 0.0 : *std::max_element(rec[k].energy.begin(), rec[k].energy.end()))
+        << " [" << energy_unit << "]\n";
   if (!c.export_times.empty() && s.environment.type == EnvironmentType::kSpace) {
     // Eq. 50 at each export time, full order: x = [R_1 | beta | q] (body frame, units of the model).
     const dynamics::FirstOrderFree full(ii, stiff);
@@ -590,6 +700,36 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
     out.matrices.emplace_back("eigen-history.csv", head.str() + "\n" + eigen_csv.str());
     rep << "eigenvalues: " << c.eigen_times.size() << " instants, " << c.eigen_count
         << " modes each (summary.json eigen_history, eigen-history.csv)\n";
+  }
+  // history.csv: the reference, then per scheme its vibration energy (and, for the free-space
+  // linear runs, the modal forces of Fig. 8b), the nonlinear runs' conservation columns.
+  std::ostringstream csv;
+  const std::string moment_unit = m.translation ? s.model.units.force : s.model.units.force + " " + s.model.units.length;
+  const std::string angle_unit = m.translation ? s.model.units.length : "rad";
+  csv << "time [s],theta_ref [" << angle_unit << "],rate_ref [" << angle_unit << "/s],accel_ref [" << angle_unit
+      << "/s^2],moment_ref [" << moment_unit << "]";
+  const bool several = schemes.size() > 1 || !s.actuation.schemes.empty();
+  for (const auto& sc_k : schemes)
+    csv << ",vibration energy" << (several ? " " + sc_k.name : std::string()) << " [" << energy_unit << "]";
+  const bool modal = !tangential.empty();
+  if (modal) {
+    csv << ",modal force tangential [rss],modal force centrifugal [rss]";
+    for (const auto& sc_k : schemes) csv << ",modal force control " << sc_k.name << " [rss]";
+  }
+  if (nonlinear) csv << ",total energy [" << energy_unit << "]"
+                     << (lab ? ",|w_B| [" + s.model.units.length + "]" : std::string(",|H| [angular momentum]"));
+  csv << "\n";
+  for (std::size_t i = 0; i < out_t.size(); ++i) {
+    const maneuver::AxisState a = ref.At(out_t[i]);
+    csv << Fmt("%.6g", out_t[i]) << "," << Fmt("%.10g", a.angle) << "," << Fmt("%.10g", a.rate) << ","
+        << Fmt("%.10g", a.accel) << "," << Fmt("%.8g", a.moment);
+    for (const SchemeRecord& R : rec) csv << "," << Fmt("%.8g", i < R.energy.size() ? R.energy[i] : NAN);
+    if (modal) {
+      csv << "," << Fmt("%.8g", tangential[i]) << "," << Fmt("%.8g", centrifugal[i]);
+      for (const SchemeRecord& R : rec) csv << "," << Fmt("%.8g", i < R.control.size() ? R.control[i] : NAN);
+    }
+    if (nonlinear) csv << "," << Fmt("%.12g", tot_energy[i]) << "," << Fmt("%.12g", momentum[i]);
+    csv << "\n";
   }
   out.history_csv = csv.str();
   out.report = rep.str();

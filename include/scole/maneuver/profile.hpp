@@ -27,16 +27,25 @@ class RotationProfile {
 /// the moment crosses zero; t1, t2, t_f are solved (Newton on the closed-form phase
 /// solutions) so that theta(t_f) = angle, theta'(t_f) = 0 and M(t_f) = 0: at rest, exactly.
 /// With lambda = inf (0 given) the ideal bang-bang t1 = t_f/2.
+///
+/// Discrete-time switching (sample_period T_s > 0, Fig. 4a): the command changes only at the
+/// sampling instants k T_s of a sampled controller, each switch of the continuous plan at the
+/// first instant at or after it (late by less than T_s). The maneuver then overshoots: the
+/// command goes off after the moment has crossed zero, the body ends past the target with a
+/// residual rate and keeps it (final_error()). The same for a translation (inertia = mass).
 class BangBang : public RotationProfile {
  public:
-  BangBang(double inertia, double angle, double max_moment, double lambda);
+  BangBang(double inertia, double angle, double max_moment, double lambda, double sample_period = 0);
   AxisState At(double t) const override;
   double final_time() const override { return tf_; }
   std::vector<double> switch_times() const override { return {t1_, t2_}; }
+  /// The state at final_time() minus the target (angle, rate; zero for continuous switching).
+  AxisState final_error() const;
 
  private:
   AxisState Propagate(double t, double t1, double t2, double tf) const;
-  double I_, angle_, Mmax_, lambda_, sign_;
+  void Sample();  // discrete-time switching: the switches moved onto the sampling instants
+  double I_, angle_, Mmax_, lambda_, sign_, Ts_;
   double t1_ = 0, t2_ = 0, tf_ = 0;
 };
 

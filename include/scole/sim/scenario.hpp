@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "scole/core/types.hpp"
+#include "scole/maneuver/actuation.hpp"
 #include "scole/model/model_spec.hpp"
 
 namespace scole::sim {
@@ -35,13 +36,15 @@ struct ModesConfig {
 };
 
 /// The maneuver (zero-order motion, Sec. VI/VIII): a rest-to-rest rotation about a body axis
-/// through a point.
+/// through a point, or a rest-to-rest translation along a body axis (Eq. 61).
 struct ManeuverConfig {
   enum class Type { kNone, kBangBang, kCycloid, kTable } type = Type::kNone;
+  bool translation = false;   ///< motion: translation (axis = direction, angle = distance)
   Vec3 axis = Vec3::UnitX();  ///< body axis (unit)
-  double angle = 0;           ///< [rad]
-  double max_moment = 0;      ///< bang-bang [force length]
+  double angle = 0;           ///< [rad]; translation: distance [length]
+  double max_moment = 0;      ///< bang-bang [force length]; translation: max force [force]
   double actuator_rate = 10;  ///< lambda of dM/dt = lambda (M_cmd - M) [1/s]; 0: ideal
+  double sample_period = 0;   ///< bang-bang discrete-time switching period [s]; 0: continuous
   double duration = 0;        ///< cycloid [s]
   std::vector<double> table_time, table_angle;  ///< table: knots [s], angles [rad]
   std::string about = "center_of_mass";  ///< rotation point: center_of_mass or a point name
@@ -74,6 +77,12 @@ struct SimulationConfig {
 
 const char* ToString(SimulationConfig::Equations e);
 
+/// The actuation schemes to compare on the same maneuver (maneuver/actuation.hpp); each is
+/// one integration of the perturbation equations. Empty: one "shuttle" scheme.
+struct ActuationConfig {
+  std::vector<maneuver::SchemeSpec> schemes;
+};
+
 /// Values the paper prints, to show beside the results (data/reference/*.yaml).
 struct PaperReference {
   std::string source;
@@ -92,6 +101,7 @@ struct Scenario {
   std::optional<PaperReference> reference;
   std::optional<SimulationConfig> simulation;  ///< present: a simulation run, else the modal job
   ManeuverConfig maneuver;
+  ActuationConfig actuation;
 };
 
 /// Loads a scenario and the files it names. Throws InputError.

@@ -1,0 +1,41 @@
+# The 30-degree roll of Sec. VIII (Figs. 5-7) in free space: minimum-time bang-bang with
+# M_max = 20 lb-ft through the actuator dM/dt = 10 (M_cmd - M), about x0 through the joint B,
+# the same maneuver produced by three actuation schemes (docs/theory.md, Sec. 11):
+#   shuttle:       six actuators on the shuttle (the rigid body): tangential and centrifugal
+#                  forces shake the appendage;
+#   ten_actuators: those six plus four thrusters, two at the mast end (T) and two at the antenna
+#                  hub (H), the commands fitted to the distributed force (resultant exact);
+#   distributed:   force density m(p) (a_O + w' x r) (Eq. 56): cancels the tangential forces,
+#                  only the centrifugal ones remain.
+# The paper's text puts the thrusters along x0 and y0; for a roll about x0 the distributed force
+# has no x0 component (w' x r is normal to x0), so here they push along y0 and z0.
+#   scole-sim data/configs/scole-roll30-actuators.yaml -o out/roll30
+model: ../models/scole.yaml
+environment:
+  type: space
+maneuver:
+  type: bang_bang
+  axis: x
+  angle_deg: 30
+  max_moment: 20            # lb ft
+  actuator_rate: 10         # 1/s
+  about: B
+actuation:
+  schemes:
+    - {name: shuttle, type: shuttle}
+    - name: ten_actuators
+      type: discrete
+      shuttle_actuators: true          # forces along x0, y0, z0 at O and moments about them
+      actuators:
+        - {name: mast_end_y, point: T, force: y}
+        - {name: mast_end_z, point: T, force: z}
+        - {name: hub_y, point: H, force: y}
+        - {name: hub_z, point: H, force: z}
+    - {name: distributed, type: distributed}
+simulation:
+  equations: quasi_modal    # nonlinear | first_order | quasi_modal
+  modes: 20                 # pre-maneuver modes, the six rigid ones included
+  stiffening: conventional
+  duration: 6.0             # s
+  output_step: 0.01
+  solver: {method: adams, rtol: 1.0e-8, atol: 1.0e-10}
