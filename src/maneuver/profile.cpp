@@ -71,10 +71,44 @@ BangBang::BangBang(double inertia, double angle, double max_moment, double lambd
 
 void BangBang::Sample() {
   if (Ts_ <= 0) return;
-  auto late = [this](double t) { return std::ceil(t / Ts_ - 1e-9) * Ts_; };  // first instant at or after t
-  t1_ = late(t1_);
-  t2_ = late(t2_);
-  tf_ = late(tf_);
+  // A sampled controller: the state is read and the command changed only at t_k = k T_s.
+  //  +M -> -M: at the first sample at or after the continuous switch t1 (along the +M arc the
+  //            state meets the switching surface exactly there);
+  //  -M -> +M: at the first sample where switching now would stop the body (the rate when the
+  //            moment, driven to +M, comes back to zero is <= 0; ideal actuator: the rate is <= 0);
+  //  +M -> 0:  at the first sample where the moment has come back to >= 0.
+  const double t1 = t1_;
+  const double c[3] = {Mmax_, -Mmax_, Mmax_};
+  double t = 0, sw[3] = {0, 0, 0};
+  AxisState st;
+  int phase = 0;
+  for (int k = 0; phase < 3 && k < 10000000; ++k) {
+    bool next = false;
+    if (phase == 0) {
+      next = t >= t1 - 1e-9 * Ts_;
+    } else if (phase == 1) {
+      double rate_stop = st.rate;
+      if (lambda_ > 0) {
+        const double tau0 = std::log((Mmax_ - st.moment) / Mmax_) / lambda_;  // +M brings M back to 0
+        rate_stop = Phase(st, Mmax_, tau0, I_, lambda_).rate;
+      }
+      next = rate_stop <= 0;
+    } else {
+      next = st.moment >= 0;
+    }
+    if (next) {
+      sw[phase] = t;
+      if (phase == 1 && lambda_ <= 0) sw[2] = t, phase = 2;  // no braking phase: the command goes off
+      if (++phase == 3) break;
+      continue;  // re-test the new phase at the same sample (never true twice in a row)
+    }
+    st = Phase(st, c[phase], Ts_, I_, lambda_);
+    t += Ts_;
+  }
+  if (phase < 3) throw NumericalError("discrete-time switching did not end", "PLANNER_NO_CONVERGENCE");
+  t1_ = sw[0];
+  t2_ = sw[1];
+  tf_ = sw[2];
 }
 
 AxisState BangBang::final_error() const {

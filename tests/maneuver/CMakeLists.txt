@@ -1,1 +1,2 @@
 scole_test(maneuver_profile_test profile_test.cpp)
+scole_test(maneuver_actuation_test actuation_test.cpp)

@@ -111,4 +111,49 @@ TEST(TableProfile, ReproducesACubicWithZeroEndSlopes) {
 }
 
 }  // namespace
+
+TEST(BangBang, DiscreteTimeSwitchingIsLateAndOvershoots) {
+  // Fig. 4a: the 30-degree roll, M_max = 20 lb-ft, a sampled controller: the commands change
+  // only at sampling instants, each switch at or after the continuous one, so the maneuver ends
+  // past the target and the moment has overshot zero at the last switch.
+  const double angle = 30 * std::numbers::pi / 180, Ts = 0.1;
+  const BangBang cont(kIxx, angle, 20.0, 10.0), disc(kIxx, angle, 20.0, 10.0, Ts);
+  const auto sc = cont.switch_times(), sd = disc.switch_times();
+  EXPECT_GE(sd[0], sc[0]);
+  EXPECT_LT(sd[0] - sc[0], Ts + 1e-12);
+  EXPECT_GE(sd[1], sc[1]);  // the late first switch leaves more rate to take out
+  EXPECT_GT(disc.final_time(), sd[1]);  // the braking phase is kept (at least one sample)
+  for (double t : {sd[0], sd[1], disc.final_time()}) EXPECT_NEAR(std::remainder(t, Ts), 0.0, 1e-9);
+  const AxisState err = disc.final_error();
+  EXPECT_GT(err.angle, 0.0);                          // past the target
+  EXPECT_GT(disc.At(disc.final_time()).moment, 0.0);  // the acceleration overshoots zero
+  // After the end the command is off: the moment decays through the actuator, then the body
+  // coasts. The lag conserves the impulse (the integral of M equals that of the command), so
+  // the residual rate is (M_max / I)(2 t1 - 2 t2 + t_f) exactly: a multiple of M_max T_s / I,
+  // which the stopping rule keeps at the one nearest zero (zero on these grids).
+  const double t_late = disc.final_time() + 5.0;  // 50 actuator time constants: e^-50
+  EXPECT_NEAR(disc.At(t_late).rate, disc.At(t_late + 1).rate, 1e-12);
+  EXPECT_NEAR(disc.At(t_late).rate, 20.0 / kIxx * (2 * sd[0] - 2 * sd[1] + disc.final_time()), 1e-12);
+  const BangBang other(kIxx, angle, 20.0, 10.0, 0.07);
+  const double r_other = 20.0 / kIxx * (2 * other.switch_times()[0] - 2 * other.switch_times()[1] + other.final_time());
+  EXPECT_NEAR(other.At(other.final_time() + 5.0).rate, r_other, 1e-12);
+  // A period much shorter than the maneuver gives back the continuous plan.
+  // (A period of 1e-5 s: each of the three switches late by < 1e-5 s, errors ~ rate x 1e-5.)
+  const BangBang fine(kIxx, angle, 20.0, 10.0, 1e-5);
+  EXPECT_NEAR(fine.final_time(), cont.final_time(), 3e-5);
+  EXPECT_LT(std::abs(fine.final_error().angle), 1e-5);
+  EXPECT_EQ(cont.final_error().angle, 0.0);
+  std::printf("Ts = %.2f s: switches %.3f %.3f end %.3f s, overshoot %.3e rad, residual rate %.3e rad/s\n", Ts,
+              sd[0], sd[1], disc.final_time(), err.angle, disc.At(t_late).rate);
+}
+
+TEST(BangBang, TranslationIsTheSameProfileInForceAndMass) {
+  // Eq. 61: a rest-to-rest translation of distance d with force F_max on mass m is the same
+  // problem (m x'' = F): the profile with inertia = m ends at d at rest.
+  const BangBang p(4.7, 2.0, 3.0, 10.0);
+  const AxisState end = p.At(p.final_time());
+  EXPECT_NEAR(end.angle, 2.0, 1e-12);
+  EXPECT_EQ(end.rate, 0.0);
+}
+
 }  // namespace scole::maneuver
