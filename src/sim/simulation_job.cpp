@@ -665,7 +665,8 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
   }
   rep << orbit_report;
   if (!small)
-    rep << "warning: the elastic motion (" << outside << ") leaves the small-motion range the equations assume: deflection "
+    rep << "warning: the elastic motion leaves the small-motion range the equations assume (" << outside
+        << "): deflection "
         << Fmt("%.3g", max_defl) << " " << s.model.units.length << " (" << Fmt("%.1f", 100 * max_defl / span)
         << " % of the " << Fmt("%.4g", span) << "-" << s.model.units.length << " span; limit "
         << Fmt("%.0f", 100 * kMaxDeflectionShare) << " %), rotation " << Fmt("%.3g", max_rot) << " rad (limit "

@@ -88,5 +88,38 @@ TEST(EigenHistory, StiffeningChoicesBracketThePapersFirstFrequency) {
   EXPECT_GT(f_cons, 0.944);
 }
 
+TEST(EigenHistory, FirstFlexiblePairMovesOppositeWaysAndThePaperLiesBetween) {
+  // Table 6, modes 7 and 8 at the ten instants inside the roll: their shift from the rest value
+  // under conventional stiffening (centrifugal softening only) is <= 0, under consistent
+  // stiffening >= 0, wherever the rate is at least 0.5 rad/s (a third of its peak: there the
+  // centrifugal terms, ~ rate^2, dominate; near rest the angular-acceleration terms, of either
+  // sign, are as large); and everywhere the paper's printed shift lies between the two, to a
+  // unit of its last printed digit (mode 7: 0.001 Hz, mode 8: 0.01 Hz; half a unit of rounding
+  // in each of the two printed values subtracted). Our rest values differ from the paper's by
+  // 0.2 %, so shifts are compared, not values.
+  const Roll& r = Get();
+  QuasiModal conv(r.ii, Stiffening::kConventional, 20), cons(r.ii, Stiffening::kConsistent, 20);
+  const SingleAxisLinear sa_conv(conv, r.e, -r.e.cross(r.B)), sa_cons(cons, r.e, -r.e.cross(r.B));
+  const double times[10] = {0.35, 0.70, 1.05, 1.40, 1.75, 2.10, 2.45, 2.80, 3.15, 3.50};
+  const double paper7[10] = {0.956, 0.954, 0.951, 0.948, 0.945, 0.944, 0.947, 0.951, 0.954, 0.956};
+  const double paper8[10] = {1.02, 1.03, 1.03, 1.04, 1.05, 1.05, 1.04, 1.03, 1.03, 1.02};
+  const ModalEigenvalues rest = At(sa_conv, 0.0);
+  for (int mode : {6, 7}) {
+    const double* paper = mode == 6 ? paper7 : paper8;
+    const double half_unit = mode == 6 ? 0.0005 : 0.005, paper_rest = mode == 6 ? 0.956 : 1.02;
+    for (int i = 0; i < 10; ++i) {
+      const double d_conv = At(sa_conv, times[i]).frequencies_hz[mode] - rest.frequencies_hz[mode];
+      const double d_cons = At(sa_cons, times[i]).frequencies_hz[mode] - rest.frequencies_hz[mode];
+      const double d_paper = paper[i] - paper_rest;
+      if (std::abs(r.plan.At(times[i]).rate) >= 0.5) {
+        EXPECT_LE(d_conv, 0.0) << "mode " << mode + 1 << " at " << times[i];
+        EXPECT_GE(d_cons, 0.0) << "mode " << mode + 1 << " at " << times[i];
+      }
+      EXPECT_GE(d_paper, d_conv - 2 * half_unit) << "mode " << mode + 1 << " at " << times[i];
+      EXPECT_LE(d_paper, d_cons + 2 * half_unit) << "mode " << mode + 1 << " at " << times[i];
+    }
+  }
+}
+
 }  // namespace
 }  // namespace scole::dynamics
