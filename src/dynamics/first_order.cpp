@@ -269,7 +269,7 @@ void PrescribedBase::Residual(const ReferenceMotion& ref, const Eigen::Ref<const
 }
 
 SingleAxisLinear::SingleAxisLinear(const LinearizedEquations& eq, const Vec3& axis, const Vec3& v)
-    : n_(eq.dof()), e_(axis), M_(eq.M()) {
+    : n_(eq.dof()), e_(axis), v_(v), translation_(axis.squaredNorm() == 0), M_(eq.M()) {
   auto motion = [&](double a, double b) {
     ReferenceMotion r;
     r.w = a * axis;
@@ -337,9 +337,17 @@ void SingleAxisLinear::Residual(const ReferenceMotion& ref, const Eigen::Ref<con
   r.noalias() += M_ * xdd;
 }
 
+std::pair<double, double> SingleAxisLinear::Coefficients(const ReferenceMotion& ref) const {
+  if (translation_) {  // V = a v, V' = b v
+    const double v2 = v_.squaredNorm();
+    return {ref.V.dot(v_) / v2, ref.dV.dot(v_) / v2};
+  }
+  return {ref.w.dot(e_), ref.dw.dot(e_)};
+}
+
 void SingleAxisLinear::Restoring(const ReferenceMotion& ref, const Eigen::Ref<const Vec>& x,
                                  const Eigen::Ref<const Vec>& xd, Eigen::Ref<Vec> r) const {
-  const double a = ref.w.dot(e_), b = ref.dw.dot(e_);
+  const auto [a, b] = Coefficients(ref);
   if (use_sparse_) {
     r.noalias() = sparse_[1] * x;
     if (a != 0) {
@@ -360,13 +368,13 @@ void SingleAxisLinear::Restoring(const ReferenceMotion& ref, const Eigen::Ref<co
 }
 
 void SingleAxisLinear::Matrices(const ReferenceMotion& ref, Mat& G, Mat& K) const {
-  const double a = ref.w.dot(e_), b = ref.dw.dot(e_);
+  const auto [a, b] = Coefficients(ref);
   G = a * Ga_;
   K = K0_ + a * Ka_ + b * Kb_ + (a * a) * Kaa_;
 }
 
 void SingleAxisLinear::Forcing(const ReferenceMotion& ref, Eigen::Ref<Vec> f) const {
-  const double a = ref.w.dot(e_), b = ref.dw.dot(e_);
+  const auto [a, b] = Coefficients(ref);
   f = a * fa_ + b * fb_ + (a * a) * faa_;
 }
 

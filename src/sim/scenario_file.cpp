@@ -344,8 +344,12 @@ Scenario LoadScenario(const std::string& path) {
     }
     if (r.Has("sample_period") && m.type != ManeuverConfig::Type::kBangBang)
       r["sample_period"].Fail("discrete-time switching is a bang-bang option", "", "type: bang_bang");
-    if (m.translation && s.environment.type == EnvironmentType::kLaboratory)
-      r["motion"].Fail("the hanging article only turns about its joint", "translation", "rotation");
+    if (m.translation && s.environment.type != EnvironmentType::kSpace)
+      r["motion"].Fail("translations are built for free space (the hanging article only turns about its joint)",
+                       "translation", "rotation, or environment.type: space");
+    if (m.translation && s.simulation && s.simulation->equations == SimulationConfig::Equations::kNonlinear)
+      r["motion"].Fail("translations run with the first-order equations", "translation",
+                       "simulation.equations: first_order or quasi_modal");
     if (!s.simulation) r.Fail("a maneuver needs a 'simulation' section");
   }
   if (root.Has("actuation")) s.actuation = ReadActuation(root["actuation"], s);

@@ -649,10 +649,16 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
       << " equations, " << dof << " DOFs, " << stats.steps << " steps, " << stats.rhs_evals << " RHS evaluations, "
       << Fmt("%.3f", wall) << " s\n";
   if (ref.profile) {
-    rep << "maneuver: " << Fmt("%.1f", m.angle * 180 / 3.14159265358979323846) << " deg, ends "
-        << Fmt("%.4f", t_man) << " s";
+    rep << "maneuver: "
+        << (m.translation ? Fmt("%.4g", m.angle) + " " + s.model.units.length
+                          : Fmt("%.1f", m.angle * 180 / 3.14159265358979323846) + " deg")
+        << ", ends " << Fmt("%.4f", t_man) << " s";
     for (double ts : ref.profile->switch_times()) rep << ", switch " << Fmt("%.4f", ts) << " s";
-    rep << ", peak rate " << Fmt("%.4f", peak_rate) << " rad/s\n";
+    rep << ", peak rate " << Fmt("%.4f", peak_rate) << (m.translation ? " " + s.model.units.length + "/s" : std::string(" rad/s"));
+    if (bang && m.sample_period > 0)
+      rep << "; sampled every " << Fmt("%.4g", m.sample_period) << " s: ends " << Fmt("%.3g", bang->final_error().angle)
+          << (m.translation ? " " + s.model.units.length : std::string(" rad")) << " past the target";
+    rep << "\n";
   } else if (nonlinear && lab) {
     rep << "conservation: energy of the motion about the hanging state " << Fmt("%.2e", dE) << " (max relative drift)\n";
   } else if (nonlinear) {

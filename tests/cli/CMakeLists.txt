@@ -101,3 +101,11 @@ cli_args(failure_keeps_old_outputs RC 1 ARGS "${bad_config}|-o|@WORK@/out" STDER
 # small-motion range (Sec. VIII).
 cli_args(validity_warning_roll180 RC 0 ARGS "${PROJECT_SOURCE_DIR}/data/configs/scole-roll180.yaml"
          STDOUT "warning: the elastic motion leaves the small-motion range")
+
+# --- the paper's qualitative results on actuation (30-degree roll, translation) ---------------
+if(cli_python)
+  add_test(NAME cli_actuation_schemes
+           COMMAND ${cli_python} ${cli_dir}/check_actuation.py ${sim} ${PROJECT_SOURCE_DIR}/data/configs
+                   ${cli_work}/actuation)
+  set_tests_properties(cli_actuation_schemes PROPERTIES LABELS "cli" TIMEOUT 300)
+endif()

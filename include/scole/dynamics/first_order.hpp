@@ -13,6 +13,7 @@
 #include <array>
 #include <functional>
 #include <memory>
+#include <utility>
 
 #include "scole/dynamics/inertia_integrals.hpp"
 #include "scole/integrate/cvode_integrator.hpp"
@@ -150,6 +151,7 @@ class PrescribedBase : public LinearizedEquations {
 /// exactly (the residual is at most quadratic in (w_0, V_0) and linear in the rates, with no
 /// cross terms a b): the matrices are extracted once by polarisation from `eq`, and the
 /// right-hand side costs a few dense n x n products (the quasi-modal roll: 2 us per call).
+/// A translation along v (Eq. 61) is the case axis = 0: w_0 = 0, V_0 = a v, V_0' = b v.
 class SingleAxisLinear : public LinearizedEquations {
  public:
   SingleAxisLinear(const LinearizedEquations& eq, const Vec3& axis, const Vec3& v);
@@ -165,8 +167,10 @@ class SingleAxisLinear : public LinearizedEquations {
                  Eigen::Ref<Vec> r) const;
 
  private:
+  std::pair<double, double> Coefficients(const ReferenceMotion& ref) const;  // (a, b) of this instant
   int n_;
-  Vec3 e_;
+  Vec3 e_, v_;
+  bool translation_;
   Mat M_, Ga_, K0_, Ka_, Kb_, Kaa_;
   Vec fa_, fb_, faa_;
   // Sparse copies for the right-hand side when the matrices are mostly zero (full FE order),

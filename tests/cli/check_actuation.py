@@ -1,0 +1,47 @@
+#!/usr/bin/env python3
+"""The paper's qualitative results on actuation (Sec. VIII, Figs. 5-6), from scole-sim runs.
+
+usage: check_actuation.py SCOLE_SIM CONFIG_DIR WORK_DIR
+
+- 30-degree roll (scole-roll30-actuators.yaml): final vibration energy
+  distributed < ten actuators < shuttle only, and the peak energies in the same order.
+- Translation (scole-translate.yaml): the distributed force m(p) a_0(t) of Eq. 61 excites no
+  flexible mode: its energy is round-off (below 1e-12 of the shuttle-only run's peak; the
+  quasi-modal state is ~1e-16 of the forcing, squared in the energy).
+"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+
+def run(sim, config, out):
+    shutil.rmtree(out, ignore_errors=True)
+    subprocess.run([sim, config, "-o", out, "--quiet"], check=True)
+    with open(os.path.join(out, "summary.json"), encoding="utf-8") as f:
+        return json.load(f)
+
+
+def main(argv):
+    sim, configs, work = argv[1:]
+    problems = []
+    roll = run(sim, os.path.join(configs, "scole-roll30-actuators.yaml"), os.path.join(work, "roll30"))
+    for kind in ("final", "peak"):
+        e = roll["energy"][kind]
+        print("30-deg roll, %s energy: shuttle %.4g, ten actuators %.4g, distributed %.4g"
+              % (kind, e["shuttle"], e["ten_actuators"], e["distributed"]))
+        if not e["distributed"] < e["ten_actuators"] < e["shuttle"]:
+            problems.append("30-deg roll: %s energies not ordered distributed < ten_actuators < shuttle: %r" % (kind, e))
+    tr = run(sim, os.path.join(configs, "scole-translate.yaml"), os.path.join(work, "translate"))
+    e = tr["energy"]["peak"]
+    print("translation, peak energy: shuttle %.4g, distributed %.4g" % (e["shuttle"], e["distributed"]))
+    if not (e["shuttle"] > 0 and e["distributed"] < 1e-12 * e["shuttle"]):
+        problems.append("translation: distributed actuation excites the structure: %r" % e)
+    for p in problems:
+        print("FAIL: " + p)
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
