@@ -1,3 +1,4 @@
+#include <Eigen/LU>
 #include <cmath>
 
 #include "io/yaml_reader.hpp"
@@ -132,6 +133,22 @@ ActuationConfig ReadActuation(const YamlReader& r, const Scenario& s) {
         }
       }
       if (sc.actuators.empty()) e.Fail("a discrete scheme needs actuators", "", "shuttle_actuators: true and/or actuators: [...]");
+      // The commands must be able to produce any force and moment the maneuver needs (the
+      // resultant of a force d at p is [d; p x d], of a moment [0; d]).
+      Eigen::MatrixXd C(6, sc.actuators.size());
+      for (std::size_t j = 0; j < sc.actuators.size(); ++j) {
+        const auto& act = sc.actuators[j];
+        if (act.kind == maneuver::Actuator::Kind::kForce)
+          C.col(j) << act.direction, act.point.cross(act.direction);
+        else
+          C.col(j) << Vec3::Zero(), act.direction;
+      }
+      const Eigen::FullPivLU<Eigen::MatrixXd> lu(C);
+      if (lu.rank() < 6)
+        (e.Has("actuators") ? e["actuators"] : e)
+            .Fail("the actuators cannot produce every force and moment the maneuver needs",
+                  "rank " + std::to_string(lu.rank()) + " of 6",
+                  "forces and moments whose resultants span all six directions (e.g. shuttle_actuators: true)");
     }
     if (sc.type != maneuver::SchemeSpec::Type::kShuttle &&
         (s.environment.type != EnvironmentType::kSpace || !s.simulation ||
