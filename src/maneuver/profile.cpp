@@ -111,6 +111,12 @@ void BangBang::Sample() {
   tf_ = sw[2];
 }
 
+double BangBang::residual_rate() const {
+  if (Ts_ <= 0) return 0.0;
+  const AxisState e = final_error();
+  return e.rate + (lambda_ > 0 ? e.moment / (lambda_ * I_) : 0.0);
+}
+
 AxisState BangBang::final_error() const {
   AxisState s = Propagate(tf_, t1_, t2_, tf_);
   if (Ts_ <= 0) return AxisState{};  // exact by construction (Newton residue below 1e-10)

@@ -616,7 +616,8 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
       const maneuver::AxisState err = bang->final_error();
       j["maneuver"]["sample_period"] = m.sample_period;
       j["maneuver"]["final_error"] = err.angle;  // overshoot past the target [rad or length]
-      j["maneuver"]["final_rate"] = err.rate;    // residual rate, kept after final_time
+      j["maneuver"]["final_rate"] = err.rate;    // at final_time
+      j["maneuver"]["residual_rate"] = bang->residual_rate();  // kept once the moment has decayed
     }
   } else if (nonlinear) {
     j["conservation"]["energy_rel_drift"] = dE;

@@ -134,6 +134,7 @@ TEST(BangBang, DiscreteTimeSwitchingIsLateAndOvershoots) {
   const double t_late = disc.final_time() + 5.0;  // 50 actuator time constants: e^-50
   EXPECT_NEAR(disc.At(t_late).rate, disc.At(t_late + 1).rate, 1e-12);
   EXPECT_NEAR(disc.At(t_late).rate, 20.0 / kIxx * (2 * sd[0] - 2 * sd[1] + disc.final_time()), 1e-12);
+  EXPECT_NEAR(disc.residual_rate(), disc.At(t_late).rate, 1e-12);
   const BangBang other(kIxx, angle, 20.0, 10.0, 0.07);
   const double r_other = 20.0 / kIxx * (2 * other.switch_times()[0] - 2 * other.switch_times()[1] + other.final_time());
   EXPECT_NEAR(other.At(other.final_time() + 5.0).rate, r_other, 1e-12);

@@ -41,6 +41,9 @@ class BangBang : public RotationProfile {
   std::vector<double> switch_times() const override { return {t1_, t2_}; }
   /// The state at final_time() minus the target (angle, rate; zero for continuous switching).
   AxisState final_error() const;
+  /// The rate the body keeps once the moment left at final_time() has decayed (zero for
+  /// continuous switching): (M_max / I)(2 t1 - 2 t2 + t_f), the actuator conserving the impulse.
+  double residual_rate() const;
 
  private:
   AxisState Propagate(double t, double t1, double t2, double tf) const;
