@@ -29,7 +29,8 @@ void Run(benchmark::State& state, const scole::sim::Scenario& s) {
     const std::string j = r.summary.Dump();
     steps = std::stod(j.substr(j.find("\"steps\": ") + 9));
     rhs = std::stod(j.substr(j.find("\"rhs_evals\": ") + 13));
-    energy = std::stod(j.substr(j.find("\"final\": ") + 9));
+    const std::size_t f = j.find("\"shuttle\": ", j.find("\"final\": "));  // energy.final.shuttle
+    energy = std::stod(j.substr(f + 11));
   }
   state.counters["steps"] = steps;
   state.counters["rhs"] = rhs;
@@ -45,6 +46,18 @@ void BM_Nonlinear20ClampedModes(benchmark::State& state) {
   Run(state, Roll(scole::sim::SimulationConfig::Equations::kNonlinear, 20, state.range(0) == 6 ? 1e-6 : 1e-8));
 }
 BENCHMARK(BM_Nonlinear20ClampedModes)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond);
+
+// The 30-degree roll of Figs. 5-7 with the three actuation schemes (three integrations), as the
+// command `scole-sim data/configs/scole-roll30-actuators.yaml` runs it.
+void BM_Roll30ThreeSchemes(benchmark::State& state) {
+  const scole::sim::Scenario s =
+      scole::sim::LoadScenario(std::string(SCOLE_SOURCE_DIR) + "/data/configs/scole-roll30-actuators.yaml");
+  for (auto _ : state) {
+    const auto r = scole::sim::RunSimulationJob(s);
+    benchmark::DoNotOptimize(r.history_csv.data());
+  }
+}
+BENCHMARK(BM_Roll30ThreeSchemes)->Unit(benchmark::kMillisecond);
 
 // Full FE order (180 DOFs): BDF at order 2 (undamped stiff modes), the N x N Newton solver.
 void BM_FirstOrderFullBdf2(benchmark::State& state) {
