@@ -700,6 +700,31 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
     out.matrices = exported;
     j["simulation"]["exported_matrices"] = static_cast<int>(out.matrices.size());
   }
+  // Fig. 7: the distributed scheme's force over the structure per unit angular acceleration
+  // (a rotation in free space): nodal loads of m(p) (w' x r) about the maneuver's pivot.
+  std::vector<Vec3> force_distribution;
+  if (ref.profile && !m.translation && s.environment.type == EnvironmentType::kSpace) {
+    const maneuver::Actuation dist(sc, {"distributed", maneuver::SchemeSpec::Type::kDistributed, {}});
+    const Vec P = dist.Loads({-ref.e.cross(ref.P), Vec3::Zero(), ref.e});
+    std::ostringstream f;
+    const std::string& L = s.model.units.length;
+    const std::string fu = s.model.units.force + "/(rad/s^2)";
+    f << "node,x [" << L << "],y [" << L << "],z [" << L << "],f_x [" << fu << "],f_y [" << fu << "],f_z [" << fu
+      << "],part\n";
+    for (int i = 0; i < sc.mesh().num_nodes(); ++i) {
+      const Vec3& x = sc.mesh().nodes[i];
+      const Vec3 fi = P.segment<3>(6 * i);
+      force_distribution.push_back(fi);
+      if (sc.roles()[i] != model::NodeRole::kAppendage) continue;
+      f << i << "," << Fmt("%.6g", x[0]) << "," << Fmt("%.6g", x[1]) << "," << Fmt("%.6g", x[2]) << ","
+        << Fmt("%.8g", fi[0]) << "," << Fmt("%.8g", fi[1]) << "," << Fmt("%.8g", fi[2]) << ",appendage\n";
+    }
+    const Vec3 Fb = P.segment<3>(sc.body_dof()), Mb = P.segment<3>(sc.body_dof() + 3);
+    f << "body,0,0,0," << Fmt("%.8g", Fb[0]) << "," << Fmt("%.8g", Fb[1]) << "," << Fmt("%.8g", Fb[2])
+      << ",body force at O (its moment: " << Fmt("%.6g", Mb[0]) << " " << Fmt("%.6g", Mb[1]) << " "
+      << Fmt("%.6g", Mb[2]) << ")\n";
+    out.matrices.emplace_back("force-distribution.csv", f.str());
+  }
   if (!c.eigen_times.empty()) {
     j["eigen_history"] = eigen_json;
     std::ostringstream head;

@@ -31,6 +31,12 @@ def main(argv):
             get(doc, key)
         except (KeyError, TypeError):
             problems.append("missing key " + key)
+    # energy.final and energy.peak: one finite, non-negative number per actuation scheme.
+    for kind in ("final", "peak"):
+        e = doc.get("energy", {}).get(kind)
+        if not isinstance(e, dict) or not e or not all(
+                isinstance(v, (int, float)) and math.isfinite(v) and v >= 0 for v in e.values()):
+            problems.append("energy.%s = %r (expected a map from scheme to a finite energy >= 0)" % (kind, e))
     if "maneuver" in doc:
         for key in ["maneuver.final_time", "maneuver.switch_times", "maneuver.peak_rate"]:
             try:
