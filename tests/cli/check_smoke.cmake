@@ -28,8 +28,13 @@ if(KIND STREQUAL "simulation")
   set(expected_files "history.csv;summary.json")
   file(READ "${CONFIG}" config_text)
   if(config_text MATCHES "\n  eigenvalues_at:")  # the frozen eigenvalues of the run
-    set(expected_files "eigen-history.csv;history.csv;summary.json")
+    list(APPEND expected_files eigen-history.csv)
   endif()
+  if(config_text MATCHES "type: space" AND config_text MATCHES "\nmaneuver:" AND
+     NOT config_text MATCHES "motion: translation")  # a rotation in free space: Fig. 7's forces
+    list(APPEND expected_files force-distribution.csv)
+  endif()
+  list(SORT expected_files)
   set(table history.csv)
   set(CHECKER "${CHECKER_SIMULATION}")
 else()
