@@ -1,6 +1,7 @@
 # One library per module; lower modules never link higher ones:
 #   core <- math <- fe <- model <- io <- sim ; scole::scole is the umbrella.
-#   render (scene, OSMesa renderer, plots, VTK series) depends on core only.
+#   render (scene, OSMesa renderer, plots, VTK series) depends on core only; sim draws its
+#   pictures with it (sim/pictures.cpp: no render type in sim's headers, hence private).
 configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in
                ${PROJECT_BINARY_DIR}/include/scole/version.hpp @ONLY)
 
@@ -32,7 +33,9 @@ scole_module(maneuver SOURCES maneuver/profile.cpp DEPS scole::core)
 scole_module(io SOURCES io/yaml_reader.cpp io/model_file.cpp io/urdf_reader.cpp io/json.cpp
              DEPS scole::model PRIVATE_DEPS yaml-cpp::yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge)
 scole_module(sim SOURCES sim/scenario_file.cpp sim/modal_job.cpp sim/simulation_job.cpp
-             DEPS scole::io scole::dynamics scole::maneuver PRIVATE_DEPS yaml-cpp::yaml-cpp)
+                         sim/pictures.cpp sim/picture_plots.cpp
+             DEPS scole::io scole::dynamics scole::maneuver
+             PRIVATE_DEPS yaml-cpp::yaml-cpp scole::render)
 scole_module(render SOURCES render/scene.cpp render/image.cpp render/renderer.cpp render/text.cpp
                             render/mesh_file.cpp render/plot.cpp render/vtk_series.cpp
              DEPS scole::core

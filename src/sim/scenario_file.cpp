@@ -65,11 +65,84 @@ PaperReference LoadReference(const std::string& path, const model::ModelSpec& mo
   return p;
 }
 
+// --- output: the pictures' options (pictures.hpp; docs/config.md, "Pictures: output") -------
+
+// Instants of a picture sequence: numbers >= 0, at most PicturesConfig::kMaxInstants.
+std::vector<double> PictureTimes(const YamlReader& r) {
+  r.ExpectSequence();
+  if (r.size() > std::size_t(PicturesConfig::kMaxInstants))
+    r.Fail("too many instants", std::to_string(r.size()), "at most " + std::to_string(PicturesConfig::kMaxInstants));
+  std::vector<double> t;
+  for (std::size_t i = 0; i < r.size(); ++i) t.push_back(r.At(i).Positive(true));
+  return t;
+}
+
+// A direction in the body frame: x, y, z, -x, -y, -z, or a non-zero [x, y, z] (normalised).
+Vec3 PictureDirection(const YamlReader& r) {
+  if (r.node().IsScalar()) {
+    const std::string a = r.AsChoice({"x", "y", "z", "-x", "-y", "-z"});
+    const Vec3 e = a.back() == 'x' ? Vec3::UnitX() : a.back() == 'y' ? Vec3::UnitY() : Vec3::UnitZ();
+    return a.front() == '-' ? Vec3(-e) : e;
+  }
+  const Vec3 v = r.AsVec3();
+  if (v.norm() == 0) r.Fail("zero direction", "[0, 0, 0]", "a non-zero [x, y, z], or x, y, z, -x, -y, -z");
+  return v.normalized();
+}
+
+// An image side [px] from PicturesConfig::kMinSize to kMaxSize.
+int PictureSize(const YamlReader& r, const char* key, int def) {
+  const int v = r.Get(key, def);
+  if (v < PicturesConfig::kMinSize || v > PicturesConfig::kMaxSize)
+    r[key].Fail("image size out of range", std::to_string(v),
+                "an integer from " + std::to_string(PicturesConfig::kMinSize) + " to " +
+                    std::to_string(PicturesConfig::kMaxSize) + " px");
+  return v;
+}
+
+PicturesConfig::Timelapse LoadTimelapse(const YamlReader& r) {
+  r.ExpectMap({"times", "amplification", "view", "up", "width", "height"});
+  PicturesConfig::Timelapse t;
+  if (r.Has("times")) t.times = PictureTimes(r["times"]);
+  if (r.Has("amplification")) t.amplification = r["amplification"].Positive(true);
+  if (r.Has("view")) t.view = PictureDirection(r["view"]);
+  if (r.Has("up")) t.up = PictureDirection(r["up"]);
+  if (t.view.cross(t.up).norm() < 1e-6)
+    (r.Has("up") ? r["up"] : r).Fail("the up direction is parallel to the view direction", "",
+                                     "a direction not parallel to 'view'");
+  t.width = PictureSize(r, "width", t.width);
+  t.height = PictureSize(r, "height", t.height);
+  if (t.times.size() * std::size_t(t.width) > std::size_t(PicturesConfig::kMaxCompositeWidth))
+    r["times"].Fail("the composite picture would be too wide",
+                    std::to_string(t.times.size()) + " instants x " + std::to_string(t.width) + " px",
+                    "instants x width <= " + std::to_string(PicturesConfig::kMaxCompositeWidth) + " px");
+  return t;
+}
+
+PicturesConfig::Frames LoadFrames(const YamlReader& r) {
+  r.ExpectMap({"times", "amplification", "width", "height"});
+  PicturesConfig::Frames f;
+  if (r.Has("times")) f.times = PictureTimes(r["times"]);
+  if (r.Has("amplification")) f.amplification = r["amplification"].Positive(true);
+  f.width = PictureSize(r, "width", f.width);
+  f.height = PictureSize(r, "height", f.height);
+  return f;
+}
+
+PicturesConfig LoadPictures(const YamlReader& r) {
+  r.ExpectMap({"plots", "paraview", "timelapse", "frames"});
+  PicturesConfig c;
+  c.plots = r.Get("plots", c.plots);
+  c.paraview = r.Get("paraview", c.paraview);
+  if (r.Has("timelapse")) c.timelapse = LoadTimelapse(r["timelapse"]);
+  if (r.Has("frames")) c.frames = LoadFrames(r["frames"]);
+  return c;
+}
+
 }  // namespace
 
 Scenario LoadScenario(const std::string& path) {
   const YamlReader root = YamlReader::Load(path);
-  root.ExpectMap({"model", "environment", "modes", "reference", "simulation", "maneuver"});
+  root.ExpectMap({"model", "environment", "modes", "reference", "simulation", "maneuver", "output"});
   Scenario s;
   s.file = path;
   const YamlReader mr = root["model"];
@@ -271,6 +344,7 @@ Scenario LoadScenario(const std::string& path) {
       throw;
     }
   }
+  if (root.Has("output")) s.pictures = LoadPictures(root["output"]);
   return s;
 }
 

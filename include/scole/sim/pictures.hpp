@@ -54,6 +54,9 @@ struct PlotData {
 
 /// What to draw (the `output:` section of a scenario, docs/config.md).
 struct PicturesConfig {
+  /// Limits checked by the scenario reader (with file:line) and again by MakePictures: image
+  /// sides [px], instants per list, and the width of a time-lapse composite [px].
+  static constexpr int kMinSize = 16, kMaxSize = 4096, kMaxInstants = 100, kMaxCompositeWidth = 16384;
   bool plots = true;  ///< PNG plots of every history present in PlotData
   struct Timelapse {
     std::vector<double> times;          ///< instants [s]; empty: no time-lapse

@@ -8,6 +8,7 @@
 
 #include "scole/core/types.hpp"
 #include "scole/model/model_spec.hpp"
+#include "scole/sim/pictures.hpp"
 
 namespace scole::sim {
 
@@ -92,6 +93,7 @@ struct Scenario {
   std::optional<PaperReference> reference;
   std::optional<SimulationConfig> simulation;  ///< present: a simulation run, else the modal job
   ManeuverConfig maneuver;
+  PicturesConfig pictures;  ///< the optional `output:` section (pictures.hpp, docs/config.md)
 };
 
 /// Loads a scenario and the files it names. Throws InputError.

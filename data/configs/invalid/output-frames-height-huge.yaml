@@ -1,0 +1,7 @@
+# expect: key 'output.frames.height': image size out of range (got '10000'
+# Mistake: a 3-D frame taller than the renderer allows (4096 px, drawn 3x supersampled).
+model: ../../models/scole.yaml
+environment:
+  type: space
+output:
+  frames: {times: [1], height: 10000}

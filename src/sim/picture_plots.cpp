@@ -1,0 +1,193 @@
+// The run's time histories as PLplot figures (picture_plots.hpp).
+#include "picture_plots.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <optional>
+
+#include "scole/core/error.hpp"
+#include "scole/render/plot.hpp"
+
+namespace scole::sim::detail {
+namespace {
+
+namespace r = scole::render;
+using History = std::vector<double>;
+
+[[noreturn]] void Bad(const std::string& key, const std::string& message, const std::string& value = {},
+                      const std::string& allowed = {}) {
+  throw InputError({}, key, message, value, allowed);
+}
+
+/// `y` must have one value per time (or be empty: not recorded).
+void CheckLength(const History& y, std::size_t n, const std::string& key) {
+  if (!y.empty() && y.size() != n)
+    Bad(key, "one value per time needed", std::to_string(y.size()) + " values", std::to_string(n));
+}
+
+bool AnyFinite(const History& y) {
+  for (double v : y)
+    if (std::isfinite(v)) return true;
+  return false;
+}
+
+/// A temporary directory, removed with everything in it when this goes out of scope.
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "scole-plot-XXXXXX").string();
+    if (!::mkdtemp(pattern.data())) throw InputError({pattern}, "", "cannot create a temporary directory for the plots");
+    path_ = pattern;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+/// The figure's PNG bytes: WritePlotPng writes files only, so it draws into a temporary one.
+std::string PlotPng(const r::Figure& figure) {
+  const TempDir dir;
+  const std::string file = (dir.path() / "plot.png").string();
+  r::WritePlotPng(figure, file);
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// A panel of y against t, one series; nullopt when y is empty or has no finite value.
+std::optional<r::PlotPanel> TimePanel(const History& t, const History& y, const std::string& y_label) {
+  if (y.empty() || !AnyFinite(y)) return std::nullopt;
+  r::PlotPanel p;
+  p.x_label = "t [s]";
+  p.y_label = y_label;
+  p.series.push_back({t, y, "", std::nullopt, 1.5, false});
+  p.legend = false;
+  return p;
+}
+
+/// Fig. 4: theta, its rate and acceleration, and the moment, in stacked panels.
+std::optional<r::Figure> ManeuverFigure(const PlotData& d) {
+  const std::size_t n = d.time.size();
+  CheckLength(d.theta, n, "plots.theta");
+  CheckLength(d.rate, n, "plots.rate");
+  CheckLength(d.accel, n, "plots.accel");
+  CheckLength(d.moment, n, "plots.moment");
+  r::Figure f;
+  f.title = "Maneuver";
+  const std::string moment_unit = d.force_unit + " " + d.length_unit;
+  for (auto panel : {TimePanel(d.time, d.theta, "θ [rad]"), TimePanel(d.time, d.rate, "θ' [rad/s]"),
+                     TimePanel(d.time, d.accel, "θ'' [rad/s²]"), TimePanel(d.time, d.moment, "M [" + moment_unit + "]")})
+    if (panel) f.panels.push_back(*panel);
+  if (f.panels.empty()) return std::nullopt;
+  f.width = 800;
+  f.height = 250 * static_cast<int>(f.panels.size()) + 60;
+  return f;
+}
+
+/// One panel with a curve per scheme of the history `pick` selects (schemes without it are
+/// left out); nullopt when no scheme has it.
+template <class Pick>
+std::optional<r::PlotPanel> SchemePanel(const PlotData& d, Pick pick, const std::string& name,
+                                        const std::string& y_label) {
+  r::PlotPanel p;
+  p.title = name;
+  p.x_label = "t [s]";
+  p.y_label = y_label;
+  for (std::size_t s = 0; s < d.schemes.size(); ++s) {
+    const History& y = pick(d.schemes[s]);
+    CheckLength(y, d.time.size(), "plots.schemes[" + std::to_string(s) + "]." + name);
+    if (!y.empty() && AnyFinite(y)) p.series.push_back({d.time, y, d.schemes[s].scheme, std::nullopt, 1.5, false});
+  }
+  if (p.series.empty()) return std::nullopt;
+  return p;
+}
+
+/// Fig. 6: the vibration energy of each scheme.
+std::optional<r::Figure> EnergyFigure(const PlotData& d) {
+  auto panel = SchemePanel(d, [](const PlotData::Scheme& s) -> const History& { return s.energy; }, "energy",
+                           "vibration energy [" + d.force_unit + " " + d.length_unit + "]");
+  if (!panel) return std::nullopt;
+  panel->title.clear();
+  r::Figure f;
+  f.title = "Vibration energy";
+  f.panels.push_back(*panel);
+  f.width = 900;
+  f.height = 560;
+  return f;
+}
+
+/// Fig. 8b: the tangential, centrifugal and control modal forces summed over the flexible
+/// modes, a panel each, a curve per scheme.
+std::optional<r::Figure> ModalForcesFigure(const PlotData& d) {
+  const std::string unit = "[mass-normalised modal units]";
+  r::Figure f;
+  f.title = "Modal forces, summed over the flexible modes";
+  for (auto panel :
+       {SchemePanel(d, [](const PlotData::Scheme& s) -> const History& { return s.tangential; }, "tangential", "Σ tangential " + unit),
+        SchemePanel(d, [](const PlotData::Scheme& s) -> const History& { return s.centrifugal; }, "centrifugal", "Σ centrifugal " + unit),
+        SchemePanel(d, [](const PlotData::Scheme& s) -> const History& { return s.control; }, "control", "Σ control " + unit)})
+    if (panel) f.panels.push_back(*panel);
+  if (f.panels.empty()) return std::nullopt;
+  f.width = 900;
+  f.height = 300 * static_cast<int>(f.panels.size()) + 60;
+  return f;
+}
+
+/// Tables 5-6 as tracks: the real part and the frequency of each frozen eigenvalue against
+/// time, a curve per mode (column).
+std::optional<r::Figure> EigenvalueFigure(const PlotData& d) {
+  const std::size_t n = d.eigen_times.size();
+  if (n == 0) return std::nullopt;
+  for (const auto& [m, key] : {std::pair{&d.eigen_real_parts, "plots.eigen_real_parts"},
+                               std::pair{&d.eigen_frequencies_hz, "plots.eigen_frequencies_hz"}})
+    if (std::size_t(m->rows()) != n)
+      Bad(key, "one row per eigenvalue time needed", std::to_string(m->rows()) + " rows", std::to_string(n));
+  if (d.eigen_real_parts.cols() != d.eigen_frequencies_hz.cols())
+    Bad("plots.eigen_frequencies_hz", "as many modes as eigen_real_parts needed",
+        std::to_string(d.eigen_frequencies_hz.cols()), std::to_string(d.eigen_real_parts.cols()));
+  const int modes = static_cast<int>(d.eigen_real_parts.cols());
+  r::PlotPanel re{"", "t [s]", "real part [1/s]", {}, modes <= 10};
+  r::PlotPanel fr{"", "t [s]", "frequency [Hz]", {}, modes <= 10};
+  for (int k = 0; k < modes; ++k) {
+    const std::string name = "mode " + std::to_string(k + 1);
+    const Vec a = d.eigen_real_parts.col(k), b = d.eigen_frequencies_hz.col(k);
+    const History ya(a.data(), a.data() + n), yb(b.data(), b.data() + n);
+    if (AnyFinite(ya)) re.series.push_back({d.eigen_times, ya, name, std::nullopt, 1.5, false});
+    if (AnyFinite(yb)) fr.series.push_back({d.eigen_times, yb, name, std::nullopt, 1.5, false});
+  }
+  r::Figure f;
+  f.title = "Frozen eigenvalues along the maneuver";
+  for (auto* p : {&re, &fr})
+    if (!p->series.empty()) f.panels.push_back(*p);
+  if (f.panels.empty()) return std::nullopt;
+  f.width = 900;
+  f.height = 380 * static_cast<int>(f.panels.size()) + 60;
+  return f;
+}
+
+}  // namespace
+
+std::vector<NamedFile> MakePlots(const PlotData& data) {
+  std::vector<NamedFile> files;
+  auto add = [&](const char* name, const std::optional<r::Figure>& f) {
+    if (f) files.emplace_back(name, PlotPng(*f));
+  };
+  add("plot-maneuver.png", ManeuverFigure(data));
+  add("plot-energy.png", EnergyFigure(data));
+  add("plot-modal-forces.png", ModalForcesFigure(data));
+  add("plot-eigenvalues.png", EigenvalueFigure(data));
+  return files;
+}
+
+}  // namespace scole::sim::detail

@@ -1,0 +1,565 @@
+// MakePictures (pictures.hpp): the run's motions turned into render scenes (time-lapse, 3-D
+// frames, the force distribution), PLplot figures (picture_plots.cpp) and ParaView series.
+// The dynamics never sees the renderer; this file is where the two meet (docs/rendering.md,
+// "Pictures of a run").
+#include "scole/sim/pictures.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include <Eigen/Eigenvalues>
+
+#include "picture_plots.hpp"
+#include "scole/core/error.hpp"
+#include "scole/render/image.hpp"
+#include "scole/render/mesh_file.hpp"
+#include "scole/render/renderer.hpp"
+#include "scole/render/scene.hpp"
+#include "scole/render/vtk_series.hpp"
+
+namespace scole::sim {
+namespace {
+
+namespace r = scole::render;
+
+// Colours and sizes of the pictures.
+constexpr r::Color kMemberColor{0.8f, 0.1f, 0.1f, 1};   // deformed members (time-lapse)
+constexpr r::Color kBodyColor{0.15f, 0.25f, 0.6f, 1};   // deformed body outline (time-lapse)
+constexpr r::Color kRigidColor{0.45f, 0.45f, 0.45f, 1}; // rigid reference, dashed (as MakeDeformedShape)
+constexpr r::Color kTubeColor{0.2f, 0.5f, 0.8f, 1};     // members (frames)
+constexpr r::Color kCableColor{0.35f, 0.35f, 0.35f, 1}; // suspension members (frames)
+constexpr r::Color kPlateColor{0.55f, 0.6f, 0.7f, 1};   // the reference body (frames)
+constexpr r::Color kMassColor{0.8f, 0.25f, 0.15f, 1};   // lumped masses (frames)
+constexpr r::Color kArrowColor{0.1f, 0.3f, 0.75f, 1};   // force arrows
+constexpr double kLineWidth = 2;        // time-lapse lines [px]
+constexpr double kTubeRadius = 0.005;   // frames: tube radius / span
+constexpr double kMassSize = 0.012;     // frames: lumped-mass solid size / span
+constexpr double kMargin = 0.05;        // free fraction of the image's half-size around a fit
+
+[[noreturn]] void Bad(const std::string& key, const std::string& message, const std::string& value = {},
+                      const std::string& allowed = {}) {
+  throw InputError({}, key, message, value, allowed);
+}
+
+std::string Format(const char* format, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, format, v);
+  return b;
+}
+
+/// A scheme's name as part of a file name: letters, digits, '-' and '_' kept, others '_'.
+std::string FileStem(const std::string& scheme) {
+  std::string s = scheme.empty() ? "scheme" : scheme;
+  for (char& c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_')) c = '_';
+  return s;
+}
+
+// --- the structure as drawn --------------------------------------------------------------------
+
+/// What the pictures draw of the spacecraft, undeformed, in the body frame x0 y0 z0 [length].
+struct Drawing {
+  std::vector<Vec3> nodes;                     ///< mesh nodes
+  /// Suspension and support nodes: the cable hangs in the inertial frame (Eq. 25), which the
+  /// pictures' frame (the pre-maneuver body frame) is; the attitude does not turn them.
+  std::vector<bool> inertial;
+  std::vector<std::vector<int>> members;       ///< node chains: consecutive elements sharing a node
+  std::vector<std::array<int, 2>> elements;    ///< element end nodes
+  std::vector<bool> element_is_cable;
+  r::TriangleMesh body;                        ///< reference body (may be empty)
+  std::vector<std::array<Vec3, 2>> body_edges; ///< its feature edges, the time-lapse outline
+  std::vector<Vec3> body_masses;               ///< lumped masses carried by the body
+  std::vector<int> mass_nodes;                 ///< nodes carrying a point mass
+  double span = 1;                             ///< diagonal of the undeformed bounding box
+};
+
+std::vector<std::vector<int>> MemberChains(const fe::Mesh& mesh) {
+  std::vector<std::vector<int>> chains;
+  for (const auto& e : mesh.elements) {
+    if (chains.empty() || chains.back().back() != e.n1) chains.push_back({e.n1});
+    chains.back().push_back(e.n2);
+  }
+  return chains;
+}
+
+void Append(r::TriangleMesh& to, const r::TriangleMesh& m) {
+  const int base = static_cast<int>(to.vertices.size());
+  to.vertices.insert(to.vertices.end(), m.vertices.begin(), m.vertices.end());
+  to.normals.insert(to.normals.end(), m.normals.begin(), m.normals.end());
+  for (int i : m.indices) to.indices.push_back(base + i);
+}
+
+/// A box of half-sides `half` along the columns of `axes` (a rotation) around `center`,
+/// four vertices and one outward normal per face.
+r::TriangleMesh Box(const Vec3& center, const Mat3& axes, const Vec3& half) {
+  r::TriangleMesh m;
+  for (int axis = 0; axis < 3; ++axis)
+    for (int sign : {-1, 1}) {
+      const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+      const int base = static_cast<int>(m.vertices.size());
+      const double ca[4] = {-1, 1, 1, -1}, cb[4] = {-1, -1, 1, 1};
+      Vec3 n = Vec3::Zero();
+      n[axis] = sign;
+      for (int k = 0; k < 4; ++k) {
+        Vec3 c;
+        c[axis] = sign;
+        c[a] = ca[k];
+        c[b] = cb[k];
+        m.vertices.push_back(center + axes * half.cwiseProduct(c));
+        m.normals.push_back(axes * n);
+      }
+      // e_a x e_b = e_axis: the corners above turn counter-clockwise about +axis.
+      const std::array<int, 6> ccw{0, 1, 2, 0, 2, 3}, cw{0, 2, 1, 0, 3, 2};
+      for (int k : sign > 0 ? ccw : cw) m.indices.push_back(base + k);
+    }
+  return m;
+}
+
+/// The reference body when the model has no visual mesh: the uniform box with the body's own
+/// mass and principal inertia (sides a_k^2 = 6 (I_1 + I_2 + I_3 - 2 I_k) / m), at least 1 %
+/// of its longest side thick. SCOLE's plate (13.85 slug; 10.917, 39.747, 50.685 slug ft^2)
+/// gives 5.87 x 3.08 ft, nearly the 5.97 x 2.9 ft (mean width) of shuttle-plate.obj.
+r::TriangleMesh EquivalentBox(const model::RigidBodySpec& b) {
+  if (!(b.mass > 0)) return {};
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(b.inertia);
+  const Vec3 I = eig.eigenvalues();
+  Mat3 axes = eig.eigenvectors();
+  if (axes.determinant() < 0) axes.col(2) *= -1;
+  Vec3 side;
+  for (int k = 0; k < 3; ++k) side[k] = std::sqrt(std::max(0.0, 6 * (I.sum() - 2 * I[k]) / b.mass));
+  if (!(side.maxCoeff() > 0)) return {};
+  side = side.cwiseMax(0.01 * side.maxCoeff());
+  return Box(b.center_of_mass, axes, side / 2);
+}
+
+/// The reference body's visual meshes (URDF), posed in the body frame, or its equivalent box.
+r::TriangleMesh BodyMesh(const model::ModelSpec& spec) {
+  r::TriangleMesh all;
+  for (const auto& v : spec.visual_meshes) {
+    r::TriangleMesh m = r::LoadMesh(v.file);
+    for (auto& p : m.vertices) p = v.position + v.rotation * v.scale.cwiseProduct(p);
+    for (auto& n : m.normals) n = (v.rotation * n.cwiseQuotient(v.scale)).normalized();
+    Append(all, m);
+  }
+  if (!spec.visual_meshes.empty()) return all;
+  const model::RigidBodySpec* b = spec.FindBody(spec.reference_body);
+  return b ? EquivalentBox(*b) : r::TriangleMesh{};
+}
+
+/// The edges of a mesh that an outline shows: boundary edges and those between faces meeting
+/// at more than 20 degrees (a quad's diagonal is not one). Vertices are identified by position
+/// (flat-shaded files repeat them per face).
+std::vector<std::array<Vec3, 2>> FeatureEdges(const r::TriangleMesh& m) {
+  std::map<std::array<double, 3>, int> id;
+  auto key = [&](const Vec3& p) { return id.emplace(std::array{p.x(), p.y(), p.z()}, int(id.size())).first->second; };
+  std::map<std::pair<int, int>, std::vector<Vec3>> normals;  // face normals around each edge
+  std::map<std::pair<int, int>, std::array<Vec3, 2>> ends;
+  for (int t = 0; t < m.num_triangles(); ++t) {
+    const std::array<Vec3, 3> p{m.vertices[m.indices[3 * t]], m.vertices[m.indices[3 * t + 1]],
+                                m.vertices[m.indices[3 * t + 2]]};
+    const Vec3 n = (p[1] - p[0]).cross(p[2] - p[0]);
+    if (n.norm() == 0) continue;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 &a = p[k], &b = p[(k + 1) % 3];
+      const int ia = key(a), ib = key(b);
+      const std::pair e{std::min(ia, ib), std::max(ia, ib)};
+      normals[e].push_back(n.normalized());
+      ends[e] = {a, b};
+    }
+  }
+  const double cos_crease = std::cos(20 * M_PI / 180);
+  std::vector<std::array<Vec3, 2>> out;
+  for (const auto& [e, n] : normals)
+    if (n.size() != 2 || n[0].dot(n[1]) < cos_crease) out.push_back(ends[e]);
+  return out;
+}
+
+Drawing MakeDrawing(const model::Spacecraft& sc) {
+  const fe::Mesh& mesh = sc.mesh();
+  Drawing d;
+  d.nodes = mesh.nodes;
+  for (model::NodeRole role : sc.roles())
+    d.inertial.push_back(role == model::NodeRole::kSuspension || role == model::NodeRole::kSupport);
+  d.members = MemberChains(mesh);
+  for (const auto& e : mesh.elements) {
+    d.elements.push_back({e.n1, e.n2});
+    d.element_is_cable.push_back(d.inertial[e.n1] || d.inertial[e.n2]);
+  }
+  d.body = BodyMesh(sc.spec());
+  d.body_edges = FeatureEdges(d.body);
+  const model::ModelSpec& spec = sc.spec();
+  for (const auto& l : spec.lumped_masses)
+    if (l.body == spec.reference_body && spec.FindPoint(l.point)) d.body_masses.push_back(spec.FindPoint(l.point)->x);
+  for (const auto& p : mesh.point_masses) d.mass_nodes.push_back(p.node);
+  r::BoundingBox box;
+  for (const Vec3& p : d.nodes) box.Extend(p);
+  for (const Vec3& p : d.body.vertices) box.Extend(p);
+  d.span = box.empty() ? 1 : std::max(box.size().norm(), 1e-9);
+  return d;
+}
+
+// --- motions -------------------------------------------------------------------------------------
+
+/// One instant of a motion: the rigid reference and the elastic displacement (SchemeMotion).
+struct Instant {
+  Mat3 attitude = Mat3::Identity();
+  Vec3 origin = Vec3::Zero();
+  Vec displacement;
+};
+
+void CheckMotion(const SchemeMotion& m, std::size_t index, int n_full) {
+  const std::string key = "motions[" + std::to_string(index) + "]";
+  const std::size_t n = m.times.size();
+  if (n == 0) Bad(key + ".times", "no output times");
+  if (m.attitude.size() != n || m.origin.size() != n || m.displacement.size() != n)
+    Bad(key, "attitude, origin and displacement need one entry per time",
+        std::to_string(m.attitude.size()) + ", " + std::to_string(m.origin.size()) + ", " +
+            std::to_string(m.displacement.size()),
+        std::to_string(n));
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!std::isfinite(m.times[k]) || (k > 0 && !(m.times[k] > m.times[k - 1])))
+      Bad(key + ".times", "times must be finite and increase", Format("%g", m.times[k]));
+    if (m.displacement[k].size() != n_full)
+      Bad(key + ".displacement[" + std::to_string(k) + "]", "one value per full DOF needed",
+          std::to_string(m.displacement[k].size()), std::to_string(n_full));
+  }
+}
+
+/// The motion at time t, linear between output times (the attitude by spherical
+/// interpolation, i.e. linear in the rotation angle). `key` names the option t came from.
+Instant Sample(const SchemeMotion& m, double t, const std::string& key) {
+  const auto& ts = m.times;
+  if (!(t >= ts.front() && t <= ts.back()))
+    Bad(key, "instant outside the run of scheme '" + m.scheme + "'", Format("%g", t),
+        "times from " + Format("%g", ts.front()) + " to " + Format("%g", ts.back()) + " s");
+  std::size_t k = std::upper_bound(ts.begin(), ts.end(), t) - ts.begin();  // first time > t
+  k = k == 0 ? 0 : k - 1;
+  if (ts[k] == t || k + 1 == ts.size()) return {m.attitude[k], m.origin[k], m.displacement[k]};
+  const double s = (t - ts[k]) / (ts[k + 1] - ts[k]);
+  const Eigen::Quaterniond q0(m.attitude[k]), q1(m.attitude[k + 1]);
+  return {q0.slerp(s, q1).toRotationMatrix(), (1 - s) * m.origin[k] + s * m.origin[k + 1],
+          (1 - s) * m.displacement[k] + s * m.displacement[k + 1]};
+}
+
+/// The drawing at one instant, in the pictures' frame: each node's rigid position
+/// (attitude * node + origin) and the displacement to add, amplified, for the deformed one
+/// (attitude * u); the body's rigid pose and its deformed pose (its own small motion, the
+/// rotation amplified as a finite rotation so that the body stays rigid).
+struct Placed {
+  std::vector<Vec3> rigid, displacement;
+  Mat3 body_rigid_R = Mat3::Identity(), body_R = Mat3::Identity();
+  Vec3 body_rigid_t = Vec3::Zero(), body_t = Vec3::Zero();
+
+  Vec3 Deformed(std::size_t i, double fact) const { return rigid[i] + fact * displacement[i]; }
+};
+
+Placed Place(const Drawing& d, const model::Spacecraft& sc, const Instant& at, double fact) {
+  Placed p;
+  for (std::size_t i = 0; i < d.nodes.size(); ++i) {
+    const Vec3 u = at.displacement.segment<3>(6 * static_cast<Eigen::Index>(i));
+    p.rigid.push_back(d.inertial[i] ? d.nodes[i] : Vec3(at.attitude * d.nodes[i] + at.origin));
+    p.displacement.push_back(d.inertial[i] ? u : Vec3(at.attitude * u));
+  }
+  const Vec3 R_O = at.displacement.segment<3>(sc.body_dof());
+  const Vec3 beta = fact * at.displacement.segment<3>(sc.body_dof() + 3);
+  const Mat3 turn = beta.norm() > 0 ? Eigen::AngleAxisd(beta.norm(), beta.normalized()).toRotationMatrix()
+                                    : Mat3::Identity();
+  p.body_rigid_R = at.attitude;
+  p.body_rigid_t = at.origin;
+  p.body_R = at.attitude * turn;
+  p.body_t = at.attitude * (fact * R_O) + at.origin;
+  return p;
+}
+
+// --- cameras --------------------------------------------------------------------------------------
+
+/// The orthographic camera along `view` with `up` that fits every point into the image with
+/// kMargin, leaving `band` px free at the top and the bottom for labels.
+r::Camera FitOrthographic(const std::vector<Vec3>& points, const Vec3& view, const Vec3& up_hint, int width,
+                          int height, double band) {
+  const Vec3 dir = view.normalized();
+  const Vec3 up = (up_hint - up_hint.dot(dir) * dir).normalized();
+  const Vec3 right = dir.cross(up);
+  Eigen::Vector3d lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (const Vec3& p : points) {
+    const Vec3 c(p.dot(right), p.dot(up), p.dot(dir));
+    lo = lo.cwiseMin(c);
+    hi = hi.cwiseMax(c);
+  }
+  if (points.empty()) lo = hi = Vec3::Zero();
+  const Vec3 mid = (lo + hi) / 2, ext = hi - lo;
+  const double usable = (height - 2 * band) / height;
+  double half = std::max(ext.y() / 2 / usable, ext.x() / 2 * height / width) / (1 - kMargin);
+  if (!(half > 0)) half = 1;
+  return r::Camera::Orthographic(dir, up, mid.x() * right + mid.y() * up + mid.z() * dir, half);
+}
+
+/// Label size for an image `height` px high, and the band it needs at the top and bottom.
+double LabelSize(int height) { return std::clamp(height / 32.0, 11.0, 40.0); }
+double LabelBand(int height) { return 2.2 * LabelSize(height); }
+
+// --- time-lapse (Figs. 5, 8a) ---------------------------------------------------------------------
+
+void AddEdges(std::vector<r::Polyline>& to, const std::vector<std::array<Vec3, 2>>& edges, const Mat3& R,
+              const Vec3& t, r::Color color, bool dashed) {
+  for (const auto& e : edges) to.push_back({{R * e[0] + t, R * e[1] + t}, color, kLineWidth, dashed, 8});
+}
+
+/// One instant: the rigid reference dashed grey, then the deformed structure solid on top
+/// (members red, the body's outline blue), the scheme and FACT at the top, the time below.
+r::Scene TimelapseScene(const Drawing& d, const Placed& p, const PicturesConfig::Timelapse& c,
+                        const std::string& scheme, double t) {
+  r::Scene s;
+  const r::DeformedShape shape = r::MakeDeformedShape(p.rigid, p.displacement, d.members, c.amplification,
+                                                      kMemberColor, kLineWidth);
+  s.polylines = shape.rigid;
+  AddEdges(s.polylines, d.body_edges, p.body_rigid_R, p.body_rigid_t, kRigidColor, true);
+  s.polylines.insert(s.polylines.end(), shape.deformed.begin(), shape.deformed.end());
+  AddEdges(s.polylines, d.body_edges, p.body_R, p.body_t, kBodyColor, false);
+  const double size = LabelSize(c.height);
+  const double cx = c.width / 2.0;
+  s.labels.push_back({scheme + ":  deformation × " + Format("%g", c.amplification), cx, 0.5 * size, size,
+                      r::Label::Align::kCenter, {}});
+  s.labels.push_back({"t = " + Format("%.3f", t) + " s", cx, c.height - 1.6 * size, size, r::Label::Align::kCenter, {}});
+  s.image = {c.width, c.height, {1, 1, 1, 1}, 3};
+  return s;
+}
+
+/// Every polyline point of the scenes: what a shared camera must show.
+std::vector<Vec3> PolylinePoints(const std::vector<r::Scene>& scenes) {
+  std::vector<Vec3> out;
+  for (const auto& s : scenes)
+    for (const auto& l : s.polylines) out.insert(out.end(), l.points.begin(), l.points.end());
+  return out;
+}
+
+/// The images side by side, left to right (all of the same height).
+r::Image SideBySide(const std::vector<r::Image>& images) {
+  int width = 0;
+  for (const auto& im : images) width += im.width;
+  r::Image out(width, images.front().height);
+  int x0 = 0;
+  for (const auto& im : images) {
+    for (int y = 0; y < im.height; ++y) std::copy_n(im.at(0, y), 4 * im.width, out.at(x0, y));
+    x0 += im.width;
+  }
+  return out;
+}
+
+// --- 3-D frames -------------------------------------------------------------------------------------
+
+/// One perspective frame: members as tubes, the body's mesh, lumped masses as small solids (at
+/// their deformed places), the rigid reference as thin dashed lines, and the legend.
+r::Scene FrameScene(const Drawing& d, const Placed& p, const PicturesConfig::Frames& c, const std::string& scheme,
+                    double t) {
+  r::Scene s;
+  const double fact = c.amplification;
+  if (!d.body.vertices.empty()) {
+    r::TriangleMesh body = r::Transformed(d.body, p.body_R, p.body_t);
+    body.color = kPlateColor;
+    s.meshes.push_back(std::move(body));
+  }
+  for (std::size_t e = 0; e < d.elements.size(); ++e)
+    s.tubes.push_back({p.Deformed(d.elements[e][0], fact), p.Deformed(d.elements[e][1], fact), kTubeRadius * d.span,
+                       d.element_is_cable[e] ? kCableColor : kTubeColor});
+  for (const Vec3& m : d.body_masses)
+    s.solids.push_back({r::Solid::Shape::kCube, p.body_R * m + p.body_t, kMassSize * d.span, kMassColor});
+  for (int n : d.mass_nodes)
+    s.solids.push_back({r::Solid::Shape::kSphere, p.Deformed(n, fact), kMassSize * d.span, kMassColor});
+  for (auto& l : r::MakeDeformedShape(p.rigid, p.displacement, d.members, 0, kMemberColor, 1.5).rigid)
+    s.polylines.push_back(std::move(l));
+  const double size = std::clamp(c.height / 36.0, 11.0, 36.0);
+  s.labels.push_back({scheme + ",  t = " + Format("%.3f", t) + " s", 0.6 * size, 0.6 * size, size,
+                      r::Label::Align::kLeft, {}});
+  s.labels.push_back({"deformation × " + Format("%g", fact) + "   (dashed: rigid reference)", 0.6 * size,
+                      2.0 * size, 0.8 * size, r::Label::Align::kLeft, {}});
+  s.image = {c.width, c.height, {1, 1, 1, 1}, 3};
+  return s;
+}
+
+/// One perspective camera for all frames (from behind `view`, to the side and above, `up` on
+/// top), distanced so that every frame fits.
+r::Camera FitFrames(const std::vector<r::Scene>& frames, const PicturesConfig::Timelapse& look) {
+  r::Scene all;
+  for (const auto& f : frames) {
+    all.meshes.insert(all.meshes.end(), f.meshes.begin(), f.meshes.end());
+    all.tubes.insert(all.tubes.end(), f.tubes.begin(), f.tubes.end());
+    all.solids.insert(all.solids.end(), f.solids.begin(), f.solids.end());
+    all.polylines.insert(all.polylines.end(), f.polylines.begin(), f.polylines.end());
+  }
+  all.image = frames.front().image;
+  const Vec3 view = look.view.normalized();
+  const Vec3 up = (look.up - look.up.dot(view) * view).normalized();
+  const Vec3 dir = (view + 0.8 * view.cross(up) - 0.45 * up).normalized();
+  all.camera = r::Camera::Perspective(-dir, Vec3::Zero(), up, 30);
+  r::FitCamera(all, 0.04);
+  return all.camera;
+}
+
+// --- force distribution (Fig. 7) -----------------------------------------------------------------
+
+/// The undeformed structure seen along the time-lapse view, an arrow at each node for the
+/// distributed actuation's force per unit angular acceleration (its projection on the image
+/// plane), the longest arrow 15 % of the span; nullopt without data.
+std::optional<r::Scene> ForceScene(const Drawing& d, const PlotData& data, const PicturesConfig::Timelapse& look) {
+  const auto& f = data.force_distribution;
+  if (f.empty()) return std::nullopt;
+  if (f.size() != d.nodes.size())
+    Bad("plots.force_distribution", "one force per mesh node needed", std::to_string(f.size()),
+        std::to_string(d.nodes.size()));
+  double f_max = 0;
+  for (const Vec3& v : f) f_max = std::max(f_max, v.norm());
+  if (!std::isfinite(f_max)) Bad("plots.force_distribution", "non-finite force");
+  r::Scene s;
+  const r::DeformedShape shape = r::MakeDeformedShape(d.nodes, std::vector<Vec3>(d.nodes.size(), Vec3::Zero()),
+                                                      d.members, 0, {0.3f, 0.3f, 0.3f, 1}, 1.5);
+  s.polylines = shape.deformed;
+  AddEdges(s.polylines, d.body_edges, Mat3::Identity(), Vec3::Zero(), {0.3f, 0.3f, 0.3f, 1}, false);
+  const Vec3 dir = look.view.normalized();
+  const Vec3 up = (look.up - look.up.dot(dir) * dir).normalized();
+  const double scale = f_max > 0 ? 0.15 * d.span / f_max : 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const Vec3 a = scale * (f[i] - f[i].dot(dir) * dir);  // on the image plane
+    if (a.norm() < 1e-3 * d.span) continue;
+    const Vec3 tip = d.nodes[i] + a, back = -0.3 * a, side = 0.12 * dir.cross(a);
+    s.polylines.push_back({{d.nodes[i], tip}, kArrowColor, 2, false, 8});
+    s.polylines.push_back({{tip + back + side, tip, tip + back - side}, kArrowColor, 2, false, 8});
+  }
+  const int w = 900, h = 900;
+  const double size = LabelSize(h) * 0.8;
+  const std::string unit = data.force_unit + " / (rad/s²)";
+  s.labels.push_back({"Distributed actuation: nodal force per unit angular acceleration", w / 2.0, 0.5 * size, size,
+                      r::Label::Align::kCenter, {}});
+  s.labels.push_back({"longest arrow " + Format("%.4g", f_max) + " " + unit + " (projected on the picture)", w / 2.0,
+                      h - 1.6 * size, size, r::Label::Align::kCenter, {}});
+  s.image = {w, h, {1, 1, 1, 1}, 3};
+  s.camera = FitOrthographic(PolylinePoints({s}), dir, up, w, h, LabelBand(h));
+  return s;
+}
+
+// --- the pictures, by kind --------------------------------------------------------------------
+
+void CheckSize(int v, const std::string& key) {
+  if (v < PicturesConfig::kMinSize || v > PicturesConfig::kMaxSize)
+    Bad(key, "image size out of range", std::to_string(v),
+        std::to_string(PicturesConfig::kMinSize) + " to " + std::to_string(PicturesConfig::kMaxSize) + " px");
+}
+
+void CheckConfig(const PicturesConfig& c) {
+  CheckSize(c.timelapse.width, "output.timelapse.width");
+  CheckSize(c.timelapse.height, "output.timelapse.height");
+  CheckSize(c.frames.width, "output.frames.width");
+  CheckSize(c.frames.height, "output.frames.height");
+  for (const auto& [times, key] : {std::pair{&c.timelapse.times, "output.timelapse.times"},
+                                   std::pair{&c.frames.times, "output.frames.times"}})
+    if (times->size() > std::size_t(PicturesConfig::kMaxInstants))
+      Bad(key, "too many instants", std::to_string(times->size()), "at most " + std::to_string(PicturesConfig::kMaxInstants));
+  if (c.timelapse.times.size() * c.timelapse.width > std::size_t(PicturesConfig::kMaxCompositeWidth))
+    Bad("output.timelapse.times", "the composite picture would be too wide", std::to_string(c.timelapse.times.size()),
+        "instants x width <= " + std::to_string(PicturesConfig::kMaxCompositeWidth) + " px");
+  for (const auto& [v, key] : {std::pair{c.timelapse.amplification, "output.timelapse.amplification"},
+                               std::pair{c.frames.amplification, "output.frames.amplification"}})
+    if (!(std::isfinite(v) && v >= 0)) Bad(key, "out of range", Format("%g", v), "a finite number >= 0");
+  if (!(c.timelapse.view.norm() > 0) || !c.timelapse.view.allFinite())
+    Bad("output.timelapse.view", "not a direction", "", "a non-zero vector");
+  if (!(c.timelapse.view.normalized().cross(c.timelapse.up).norm() > 1e-6 * c.timelapse.up.norm()))
+    Bad("output.timelapse.up", "the up direction is parallel to the view direction", "", "a direction not parallel to 'view'");
+}
+
+/// Every scheme's instants, one shared camera (the same scale throughout), then the composites.
+void Timelapse(const PicturesConfig& c, const Drawing& d, const model::Spacecraft& sc,
+               const std::vector<SchemeMotion>& motions, r::Renderer& renderer, std::vector<NamedFile>& files) {
+  const auto& tl = c.timelapse;
+  if (tl.times.empty()) return;
+  std::vector<std::vector<r::Scene>> scenes(motions.size());
+  for (std::size_t m = 0; m < motions.size(); ++m)
+    for (double t : tl.times)
+      scenes[m].push_back(TimelapseScene(d, Place(d, sc, Sample(motions[m], t, "output.timelapse.times"), tl.amplification),
+                                         tl, motions[m].scheme, t));
+  std::vector<Vec3> points;
+  for (const auto& s : scenes) {
+    const auto p = PolylinePoints(s);
+    points.insert(points.end(), p.begin(), p.end());
+  }
+  const r::Camera camera = FitOrthographic(points, tl.view, tl.up, tl.width, tl.height, LabelBand(tl.height));
+  std::set<std::string> names;
+  for (std::size_t m = 0; m < motions.size(); ++m) {
+    const std::string stem = "timelapse-" + FileStem(motions[m].scheme);
+    std::vector<r::Image> images;
+    for (std::size_t k = 0; k < tl.times.size(); ++k) {
+      scenes[m][k].camera = camera;
+      images.push_back(renderer.Render(scenes[m][k]));
+      const std::string name = stem + "-t" + Format("%.3f", tl.times[k]) + ".png";
+      if (!names.insert(name).second)
+        Bad("output.timelapse.times", "two instants give the same picture name", name, "times differing in the first 3 decimals");
+      files.emplace_back(name, r::EncodePng(images.back()));
+    }
+    files.emplace_back(stem + ".png", r::EncodePng(SideBySide(images)));
+  }
+}
+
+void Frames(const PicturesConfig& c, const Drawing& d, const model::Spacecraft& sc,
+            const std::vector<SchemeMotion>& motions, r::Renderer& renderer, std::vector<NamedFile>& files) {
+  const auto& fr = c.frames;
+  if (fr.times.empty() || motions.empty()) return;
+  std::vector<r::Scene> scenes;
+  for (const auto& m : motions)
+    for (double t : fr.times)
+      scenes.push_back(FrameScene(d, Place(d, sc, Sample(m, t, "output.frames.times"), fr.amplification), fr, m.scheme, t));
+  const r::Camera camera = FitFrames(scenes, c.timelapse);
+  std::size_t i = 0;
+  for (const auto& m : motions)
+    for (std::size_t k = 0; k < fr.times.size(); ++k, ++i) {
+      scenes[i].camera = camera;
+      files.emplace_back("frame-" + FileStem(m.scheme) + "-" + std::to_string(k) + ".png",
+                         r::EncodePng(renderer.Render(scenes[i])));
+    }
+}
+
+/// motion-<scheme>.pvd and a .vtp per output time: the undeformed structure in the body frame,
+/// the elastic displacement u (body axes) as the point field (ParaView: Warp By Vector).
+void Paraview(const Drawing& d, const std::vector<SchemeMotion>& motions, std::vector<NamedFile>& files) {
+  const r::VtkGeometry geometry{d.nodes, d.members};
+  for (const auto& m : motions) {
+    std::vector<r::VtkFrame> frames;
+    for (std::size_t k = 0; k < m.times.size(); ++k) {
+      r::VtkFrame f{m.times[k], {}};
+      for (std::size_t i = 0; i < d.nodes.size(); ++i)
+        f.displacement.push_back(m.displacement[k].segment<3>(6 * static_cast<Eigen::Index>(i)));
+      frames.push_back(std::move(f));
+    }
+    for (auto& file : r::VtkSeries("motion-" + FileStem(m.scheme), geometry, frames)) files.push_back(std::move(file));
+  }
+}
+
+}  // namespace
+
+std::vector<NamedFile> MakePictures(const PicturesConfig& config, const model::Spacecraft& spacecraft,
+                                    const std::vector<SchemeMotion>& motions, const PlotData& data) {
+  CheckConfig(config);
+  std::set<std::string> stems;
+  for (std::size_t m = 0; m < motions.size(); ++m) {
+    CheckMotion(motions[m], m, spacecraft.num_full());
+    if (!stems.insert(FileStem(motions[m].scheme)).second)
+      Bad("motions[" + std::to_string(m) + "].scheme", "two schemes give the same file names", motions[m].scheme);
+  }
+  const Drawing drawing = MakeDrawing(spacecraft);
+  std::vector<NamedFile> files;
+  r::Renderer renderer;
+  Timelapse(config, drawing, spacecraft, motions, renderer, files);
+  Frames(config, drawing, spacecraft, motions, renderer, files);
+  if (config.plots) {
+    for (auto& f : detail::MakePlots(data)) files.push_back(std::move(f));
+    if (auto scene = ForceScene(drawing, data, config.timelapse))
+      files.emplace_back("plot-force-distribution.png", r::EncodePng(renderer.Render(*scene)));
+  }
+  if (config.paraview) Paraview(drawing, motions, files);
+  return files;
+}
+
+}  // namespace scole::sim
