@@ -100,8 +100,7 @@ std::optional<r::Figure> ManeuverFigure(const PlotData& d) {
 template <class Pick>
 std::optional<r::PlotPanel> SchemePanel(const PlotData& d, Pick pick, const std::string& name,
                                         const std::string& y_label) {
-  r::PlotPanel p;
-  p.title = name;
+  r::PlotPanel p;  // no title: the y label names the history
   p.x_label = "t [s]";
   p.y_label = y_label;
   for (std::size_t s = 0; s < d.schemes.size(); ++s) {
@@ -118,7 +117,6 @@ std::optional<r::Figure> EnergyFigure(const PlotData& d) {
   auto panel = SchemePanel(d, [](const PlotData::Scheme& s) -> const History& { return s.energy; }, "energy",
                            "vibration energy [" + d.force_unit + " " + d.length_unit + "]");
   if (!panel) return std::nullopt;
-  panel->title.clear();
   r::Figure f;
   f.title = "Vibration energy";
   f.panels.push_back(*panel);

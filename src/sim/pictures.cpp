@@ -426,7 +426,8 @@ std::optional<r::Scene> ForceScene(const Drawing& d, const PlotData& data, const
   for (std::size_t i = 0; i < f.size(); ++i) {
     const Vec3 a = scale * (f[i] - f[i].dot(dir) * dir);  // on the image plane
     if (a.norm() < 1e-3 * d.span) continue;
-    const Vec3 tip = d.nodes[i] + a, back = -0.3 * a, side = 0.12 * dir.cross(a);
+    const double head = std::min(0.3 * a.norm(), 0.03 * d.span);  // arrowhead length
+    const Vec3 tip = d.nodes[i] + a, back = -head * a.normalized(), side = 0.4 * head * dir.cross(a.normalized());
     s.polylines.push_back({{d.nodes[i], tip}, kArrowColor, 2, false, 8});
     s.polylines.push_back({{tip + back + side, tip, tip + back - side}, kArrowColor, 2, false, 8});
   }

@@ -1,0 +1,5 @@
+# tests/sim: the pictures of a run (MakePictures, pictures.hpp) and the scenario's output:
+# section. Suites are named sim_* (`ctest -R sim_`). Under the sanitizers, tests/render's
+# lsan.supp silences the leaks inside OSMesa, PLplot's driver loader and fontconfig.
+set(lsan "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0")
+scole_test(sim_pictures_test pictures_test.cpp ENVIRONMENT ${lsan})
