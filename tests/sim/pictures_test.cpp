@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -432,93 +433,99 @@ TEST_F(sim_OutputSection, BadValuesNameTheirKeyAndLine) {
 
 // --- SCOLE ---------------------------------------------------------------------------------------
 
-/// The SCOLE article (rigid parts from the URDF, so the plate is its mesh) rolling 180 degrees
-/// about B's x0 axis (a cycloid in 4 s) while its first flexible mode grows; two schemes, every
-/// kind of picture. Checks the file set and sizes; SCOLE_TEST_KEEP=1 keeps them in the scratch
-/// directory to look at.
+/// The SCOLE article rolling 180 degrees about B's x0 axis (a cycloid in 4 s) while a flexible
+/// mode grows; two schemes, every kind of picture. Checks the file set and sizes;
+/// SCOLE_TEST_KEEP=1 keeps them in the scratch directory to look at.
 using sim_ScolePictures = render::test::ScratchDir;
 
 TEST_F(sim_ScolePictures, EveryKindOfPicture) {
-  const model::ModelSpec spec = io::LoadModel(render::test::SourcePath("data/models/scole-urdf.yaml"));
-  const model::Spacecraft sc = model::Spacecraft::Build(spec, {false, 0.0});
-  const model::Modes modes = model::ComputeModes(sc, sc.K_elastic(), 12);
-  // Of the flexible modes (the six rigid ones are ~0 Hz), the one moving most in y0 z0, the
-  // plane of the time-lapse pictures (seen along x0).
-  int flex = -1;
-  double best = 0;
-  for (int k = 0; k < modes.shapes.cols(); ++k) {
-    if (modes.frequencies_hz[k] < 0.1) continue;
-    const Vec u = sc.T() * modes.shapes.col(k);
-    double yz = 0, all = 0;
-    for (int i = 0; i < sc.mesh().num_nodes(); ++i) {
-      yz += u.segment<2>(6 * i + 1).squaredNorm();
-      all += u.segment<3>(6 * i).squaredNorm();
+  // The plate from the URDF's mesh (shuttle-plate.obj), and from scole.yaml's mass properties
+  // (the equivalent-inertia box).
+  for (const char* file : {"scole-urdf.yaml", "scole.yaml"}) {
+    SCOPED_TRACE(file);
+    const model::ModelSpec spec = io::LoadModel(render::test::SourcePath(std::string("data/models/") + file));
+    const model::Spacecraft sc = model::Spacecraft::Build(spec, {false, 0.0});
+    const model::Modes modes = model::ComputeModes(sc, sc.K_elastic(), 12);
+    // Of the flexible modes (the six rigid ones are ~0 Hz), the one moving most in y0 z0, the
+    // plane of the time-lapse pictures (seen along x0).
+    int flex = -1;
+    double best = 0;
+    for (int k = 0; k < modes.shapes.cols(); ++k) {
+      if (modes.frequencies_hz[k] < 0.1) continue;
+      const Vec u = sc.T() * modes.shapes.col(k);
+      double yz = 0, all = 0;
+      for (int i = 0; i < sc.mesh().num_nodes(); ++i) {
+        yz += u.segment<2>(6 * i + 1).squaredNorm();
+        all += u.segment<3>(6 * i).squaredNorm();
+      }
+      if (yz / all > best) best = yz / all, flex = k;
     }
-    if (yz / all > best) best = yz / all, flex = k;
-  }
-  ASSERT_GE(flex, 0);
-  Vec shape = sc.T() * modes.shapes.col(flex);
-  double peak = 0;
-  for (int i = 0; i < sc.mesh().num_nodes(); ++i) peak = std::max(peak, shape.segment<3>(6 * i).norm());
-  shape /= peak;  // largest node translation 1 ft
-  const Vec3 B = spec.FindPoint("B")->x;
-  const double T = 4, f = modes.frequencies_hz[flex];
-  std::vector<SchemeMotion> motions;
-  for (const auto& [name, amp] : {std::pair{"shuttle", 0.1}, std::pair{"distributed", 0.03}}) {
-    SchemeMotion m;
-    m.scheme = name;
-    for (int k = 0; k <= 80; ++k) {
-      const double t = 0.05 * k, s = t / T;
-      const Mat3 A(Eigen::AngleAxisd(M_PI * (s - std::sin(2 * M_PI * s) / (2 * M_PI)), Vec3::UnitX()));
-      m.times.push_back(t);
-      m.attitude.push_back(A);
-      m.origin.push_back(B - A * B);  // turning about B
-      m.displacement.push_back(amp * s * std::sin(2 * M_PI * f * t) * shape);
+    ASSERT_GE(flex, 0);
+    Vec shape = sc.T() * modes.shapes.col(flex);
+    double peak = 0;
+    for (int i = 0; i < sc.mesh().num_nodes(); ++i) peak = std::max(peak, shape.segment<3>(6 * i).norm());
+    shape /= peak;  // largest node translation 1 ft
+    const Vec3 B = spec.FindPoint("B")->x;
+    const double T = 4, f = modes.frequencies_hz[flex];
+    std::vector<SchemeMotion> motions;
+    for (const auto& [name, amp] : {std::pair{"shuttle", 0.1}, std::pair{"distributed", 0.03}}) {
+      SchemeMotion m;
+      m.scheme = name;
+      for (int k = 0; k <= 80; ++k) {
+        const double t = 0.05 * k, s = t / T;
+        const Mat3 A(Eigen::AngleAxisd(M_PI * (s - std::sin(2 * M_PI * s) / (2 * M_PI)), Vec3::UnitX()));
+        m.times.push_back(t);
+        m.attitude.push_back(A);
+        m.origin.push_back(B - A * B);  // turning about B
+        m.displacement.push_back(amp * s * std::sin(2 * M_PI * f * t) * shape);
+      }
+      motions.push_back(m);
     }
-    motions.push_back(m);
-  }
-  PicturesConfig c;
-  c.paraview = true;
-  c.timelapse.times = {0, 1, 2, 3, 4};
-  c.timelapse.amplification = 20;
-  c.frames.times = {1.3, 3};
-  c.frames.amplification = 20;
-  PlotData d;
-  d.length_unit = "ft";
-  d.force_unit = "lb";
-  for (double t : motions[0].times) {
-    const double s = t / T, w = 2 * M_PI / T;
-    d.time.push_back(t);
-    d.theta.push_back(M_PI * (s - std::sin(2 * M_PI * s) / (2 * M_PI)));
-    d.rate.push_back(M_PI / T * (1 - std::cos(w * t)));
-    d.accel.push_back(M_PI / T * w * std::sin(w * t));
-    d.moment.push_back(65.94 * d.accel.back());
-  }
-  for (const auto& m : motions) {
-    PlotData::Scheme s{m.scheme, {}, {}, {}, {}};
-    for (const Vec& u : m.displacement) s.energy.push_back(0.5 * u.dot(sc.full_stiffness() * u));
-    s.tangential = s.energy;
-    d.schemes.push_back(s);
-  }
-  for (int i = 0; i < sc.mesh().num_nodes(); ++i)  // m_i (x0 x (r_i - B)): a roll about B
-    d.force_distribution.push_back(sc.full_mass().coeff(6 * i + 1, 6 * i + 1) * Vec3::UnitX().cross(sc.mesh().nodes[i] - B));
-  d.eigen_times = {0, 1, 2, 3, 4};
-  d.eigen_real_parts = Mat::Random(5, 4) * 0.01;  // Eigen's fixed-seed generator: repeatable
-  d.eigen_frequencies_hz = Mat::Constant(5, 4, 1) + Mat::Random(5, 4) * 0.05;
+    PicturesConfig c;
+    c.paraview = true;
+    c.timelapse.times = {0, 1, 2, 3, 4};
+    c.timelapse.amplification = 20;
+    c.frames.times = {1.3, 3};
+    c.frames.amplification = 20;
+    PlotData d;
+    d.length_unit = "ft";
+    d.force_unit = "lb";
+    for (double t : motions[0].times) {
+      const double s = t / T, w = 2 * M_PI / T;
+      d.time.push_back(t);
+      d.theta.push_back(M_PI * (s - std::sin(2 * M_PI * s) / (2 * M_PI)));
+      d.rate.push_back(M_PI / T * (1 - std::cos(w * t)));
+      d.accel.push_back(M_PI / T * w * std::sin(w * t));
+      d.moment.push_back(65.94 * d.accel.back());
+    }
+    for (const auto& m : motions) {
+      PlotData::Scheme s{m.scheme, {}, {}, {}, {}};
+      for (const Vec& u : m.displacement) s.energy.push_back(0.5 * u.dot(sc.full_stiffness() * u));
+      s.tangential = s.energy;
+      d.schemes.push_back(s);
+    }
+    for (int i = 0; i < sc.mesh().num_nodes(); ++i)  // m_i (x0 x (r_i - B)): a roll about B
+      d.force_distribution.push_back(sc.full_mass().coeff(6 * i + 1, 6 * i + 1) * Vec3::UnitX().cross(sc.mesh().nodes[i] - B));
+    d.eigen_times = {0, 1, 2, 3, 4};
+    d.eigen_real_parts = Mat::Random(5, 4) * 0.01;  // Eigen's fixed-seed generator: repeatable
+    d.eigen_frequencies_hz = Mat::Constant(5, 4, 1) + Mat::Random(5, 4) * 0.05;
 
-  const auto files = MakePictures(c, sc, motions, d);
-  for (const auto& [name, bytes] : files) Write(name, bytes);
-  for (const char* scheme : {"shuttle", "distributed"}) {
-    const std::string stem = std::string("timelapse-") + scheme;
-    EXPECT_EQ(Picture(files, stem + ".png").width, 5 * 480);
-    EXPECT_EQ(Picture(files, stem + "-t4.000.png").height, 640);
-    EXPECT_EQ(Picture(files, std::string("frame-") + scheme + "-1.png").width, 1024);
-    EXPECT_TRUE(Has(files, std::string("motion-") + scheme + ".pvd"));
+    const auto files = MakePictures(c, sc, motions, d);
+    const std::string sub = std::filesystem::path(file).stem().string();
+    std::filesystem::create_directories(dir_ / sub);
+    for (const auto& [name, bytes] : files) Write(sub + "/" + name, bytes);
+    for (const char* scheme : {"shuttle", "distributed"}) {
+      const std::string stem = std::string("timelapse-") + scheme;
+      EXPECT_EQ(Picture(files, stem + ".png").width, 5 * 480);
+      EXPECT_EQ(Picture(files, stem + "-t4.000.png").height, 640);
+      EXPECT_EQ(Picture(files, std::string("frame-") + scheme + "-1.png").width, 1024);
+      EXPECT_TRUE(Has(files, std::string("motion-") + scheme + ".pvd"));
+    }
+    for (const char* name : {"plot-maneuver.png", "plot-energy.png", "plot-modal-forces.png", "plot-force-distribution.png",
+                             "plot-eigenvalues.png"})
+      EXPECT_GT(Picture(files, name).width, 0) << name;
+    EXPECT_EQ(files.size(), 2u * (6 + 2 + 81 + 1) + 5);
   }
-  for (const char* name : {"plot-maneuver.png", "plot-energy.png", "plot-modal-forces.png", "plot-force-distribution.png",
-                           "plot-eigenvalues.png"})
-    EXPECT_GT(Picture(files, name).width, 0) << name;
-  EXPECT_EQ(files.size(), 2u * (6 + 2 + 81 + 1) + 5);
 }
 
 }  // namespace
