@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "../render/render_test_util.hpp"
+#include "../dynamics/test_models.hpp"
 #include "../render/xml_check.hpp"
 #include "scole/core/error.hpp"
 #include "scole/io/model_file.hpp"
@@ -26,40 +27,16 @@ namespace {
 using render::Image;
 
 // A body (I = diag(4, 6, 8) kg m^2, 20 kg) with a mast along -z0 (root 0.2 m below O, tip at
-// z0 = -3 m, 6 elements), a cross arm at the tip along +y0 (1 m, 2 elements) and a point mass
-// at the arm's end.
+// z0 = -3 m, 6 elements), a cross arm at the tip along +y0 (1 m, 2 elements) and a 0.3 kg point
+// mass at the arm's end: tests/dynamics' bent arm (A2 -> K2 -> T2) moved into place, arm1 left out.
 model::ModelSpec Mast() {
-  model::ModelSpec m;
+  model::ModelSpec m = testing::FlexibleArms();
   m.name = "mast";
-  m.units = *FindUnitSystem("SI");
-  model::RigidBodySpec b;
-  b.name = "body";
-  b.mass = 20;
-  b.inertia = Vec3(4, 6, 8).asDiagonal();
-  b.attached = {"root"};
-  m.bodies.push_back(b);
-  m.reference_body = "body";
-  m.points = {{"root", Vec3(0, 0, -0.2)}, {"tip", Vec3(0, 0, -3)}, {"end", Vec3(0, 1, -3)}};
-  fe::BeamSection s;
-  s.EA = 3e3;
-  s.EI_y = 80;
-  s.EI_z = 120;
-  s.GJ = 60;
-  s.mass_per_length = 0.4;
-  s.polar_gyration_sq = 1e-3;
-  m.sections.push_back({"tube", s});
-  auto add = [&](const char* name, const char* from, const char* to, int n) {
-    model::MemberSpec mm;
-    mm.name = mm.group = name;
-    mm.from = from;
-    mm.to = to;
-    mm.section = "tube";
-    mm.elements = n;
-    m.members.push_back(mm);
-  };
-  add("mast", "root", "tip", 6);
-  add("arm", "tip", "end", 2);
-  m.lumped_masses.push_back({"end_mass", "end", 0.5, "", {}});
+  m.points = {{"A2", Vec3(0, 0, -0.2)}, {"K2", Vec3(0, 0, -3)}, {"T2", Vec3(0, 1, -3)}};
+  m.members.erase(m.members.begin());  // arm1
+  m.members[0].elements = 6;
+  m.members[1].elements = 2;
+  m.bodies[0].attached = {"A2"};
   return m;
 }
 
