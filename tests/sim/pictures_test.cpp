@@ -347,6 +347,29 @@ TEST(sim_Pictures, BadOptionsAreInputErrors) {
   ExpectInputError(Small({1}, 1), {m[0], m[0]}, "motions[1].scheme");
 }
 
+TEST(sim_Pictures, LaboratoryCableHangsInTheInertialFrame) {
+  // SCOLE in the laboratory turned 90 degrees about B's x0 axis, no deformation: the mast
+  // swings to +y0 (right on the picture seen along x0, -z0 up), the cable stays hanging from
+  // the ceiling straight above B (down on the picture). Red pixels: as tall as wide (11 ft of
+  // cable; 10.4 ft of mast). A cable turned with the body would lie on the left: a picture
+  // some six times as wide as tall.
+  const model::ModelSpec spec = io::LoadModel(render::test::SourcePath("data/models/scole.yaml"));
+  const model::Spacecraft sc = model::Spacecraft::Build(spec, {true, spec.units.standard_gravity});
+  const Vec3 B = sc.pivot();
+  const Mat3 A(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitX()));
+  const SchemeMotion m{"lab", {0}, {A}, {B - A * B}, {Vec::Zero(sc.num_full())}};
+  PicturesConfig c = Small({0}, 0);
+  c.timelapse.width = c.timelapse.height = 400;
+  const Image im = render::DecodePng(File(MakePictures(c, sc, {m}, {}), "timelapse-lab-t0.000.png"));
+  int x0 = im.width, x1 = 0, y0 = im.height, y1 = 0;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x)
+      if (IsRed(im, x, y)) x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  ASSERT_GT(x1, x0);
+  EXPECT_GT(y1 - y0, 0.6 * (x1 - x0));
+  EXPECT_LT(y1 - y0, 1.6 * (x1 - x0));
+}
+
 // --- the scenario's output: section --------------------------------------------------------------
 
 class sim_OutputSection : public render::test::ScratchDir {
