@@ -95,16 +95,15 @@ std::optional<r::Figure> ManeuverFigure(const PlotData& d) {
   return f;
 }
 
-/// One panel with a curve per scheme of the history `pick` selects (schemes without it are
-/// left out); nullopt when no scheme has it.
-template <class Pick>
-std::optional<r::PlotPanel> SchemePanel(const PlotData& d, Pick pick, const std::string& name,
+/// One panel with a curve per scheme of the history `member` (schemes without it are left
+/// out); nullopt when no scheme has it.
+std::optional<r::PlotPanel> SchemePanel(const PlotData& d, History PlotData::Scheme::*member, const std::string& name,
                                         const std::string& y_label) {
   r::PlotPanel p;  // no title: the y label names the history
   p.x_label = "t [s]";
   p.y_label = y_label;
   for (std::size_t s = 0; s < d.schemes.size(); ++s) {
-    const History& y = pick(d.schemes[s]);
+    const History& y = d.schemes[s].*member;
     CheckLength(y, d.time.size(), "plots.schemes[" + std::to_string(s) + "]." + name);
     if (!y.empty() && AnyFinite(y)) p.series.push_back({d.time, y, d.schemes[s].scheme, std::nullopt, 1.5, false});
   }
@@ -114,7 +113,7 @@ std::optional<r::PlotPanel> SchemePanel(const PlotData& d, Pick pick, const std:
 
 /// Fig. 6: the vibration energy of each scheme.
 std::optional<r::Figure> EnergyFigure(const PlotData& d) {
-  auto panel = SchemePanel(d, [](const PlotData::Scheme& s) -> const History& { return s.energy; }, "energy",
+  auto panel = SchemePanel(d, &PlotData::Scheme::energy, "energy",
                            "vibration energy [" + d.force_unit + " " + d.length_unit + "]");
   if (!panel) return std::nullopt;
   r::Figure f;
@@ -131,10 +130,9 @@ std::optional<r::Figure> ModalForcesFigure(const PlotData& d) {
   const std::string unit = "[mass-normalised modal units]";
   r::Figure f;
   f.title = "Modal forces, summed over the flexible modes";
-  for (auto panel :
-       {SchemePanel(d, [](const PlotData::Scheme& s) -> const History& { return s.tangential; }, "tangential", "Σ tangential " + unit),
-        SchemePanel(d, [](const PlotData::Scheme& s) -> const History& { return s.centrifugal; }, "centrifugal", "Σ centrifugal " + unit),
-        SchemePanel(d, [](const PlotData::Scheme& s) -> const History& { return s.control; }, "control", "Σ control " + unit)})
+  for (auto panel : {SchemePanel(d, &PlotData::Scheme::tangential, "tangential", "Σ tangential " + unit),
+                     SchemePanel(d, &PlotData::Scheme::centrifugal, "centrifugal", "Σ centrifugal " + unit),
+                     SchemePanel(d, &PlotData::Scheme::control, "control", "Σ control " + unit)})
     if (panel) f.panels.push_back(*panel);
   if (f.panels.empty()) return std::nullopt;
   f.width = 900;

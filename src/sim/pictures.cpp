@@ -459,7 +459,8 @@ void CheckConfig(const PicturesConfig& c) {
   for (const auto& [times, key] : {std::pair{&c.timelapse.times, "output.timelapse.times"},
                                    std::pair{&c.frames.times, "output.frames.times"}})
     if (times->size() > std::size_t(PicturesConfig::kMaxInstants))
-      Bad(key, "too many instants", std::to_string(times->size()), "at most " + std::to_string(PicturesConfig::kMaxInstants));
+      Bad(key, "too many instants", std::to_string(times->size()),
+          "at most " + std::to_string(PicturesConfig::kMaxInstants));
   if (c.timelapse.times.size() * c.timelapse.width > std::size_t(PicturesConfig::kMaxCompositeWidth))
     Bad("output.timelapse.times", "the composite picture would be too wide", std::to_string(c.timelapse.times.size()),
         "instants x width <= " + std::to_string(PicturesConfig::kMaxCompositeWidth) + " px");
@@ -469,7 +470,8 @@ void CheckConfig(const PicturesConfig& c) {
   if (!(c.timelapse.view.norm() > 0) || !c.timelapse.view.allFinite())
     Bad("output.timelapse.view", "not a direction", "", "a non-zero vector");
   if (!(c.timelapse.view.normalized().cross(c.timelapse.up).norm() > 1e-6 * c.timelapse.up.norm()))
-    Bad("output.timelapse.up", "the up direction is parallel to the view direction", "", "a direction not parallel to 'view'");
+    Bad("output.timelapse.up", "the up direction is parallel to the view direction", "",
+        "a direction not parallel to 'view'");
 }
 
 /// Every scheme's instants, one shared camera (the same scale throughout), then the composites.
@@ -497,7 +499,8 @@ void Timelapse(const PicturesConfig& c, const Drawing& d, const model::Spacecraf
       images.push_back(renderer.Render(scenes[m][k]));
       const std::string name = stem + "-t" + Format("%.3f", tl.times[k]) + ".png";
       if (!names.insert(name).second)
-        Bad("output.timelapse.times", "two instants give the same picture name", name, "times differing in the first 3 decimals");
+        Bad("output.timelapse.times", "two instants give the same picture name", name,
+            "times differing in the first 3 decimals");
       files.emplace_back(name, r::EncodePng(images.back()));
     }
     files.emplace_back(stem + ".png", r::EncodePng(SideBySide(images)));
