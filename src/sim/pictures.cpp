@@ -293,7 +293,7 @@ r::Camera FitOrthographic(const std::vector<Vec3>& points, const Vec3& view, con
   }
   if (points.empty()) lo = hi = Vec3::Zero();
   const Vec3 mid = (lo + hi) / 2, ext = hi - lo;
-  const double usable = (height - 2 * band) / height;
+  const double usable = std::max(0.2, (height - 2 * band) / height);  // tiny pictures: labels overlap
   double half = std::max(ext.y() / 2 / usable, ext.x() / 2 * height / width) / (1 - kMargin);
   if (!(half > 0)) half = 1;
   return r::Camera::Orthographic(dir, up, mid.x() * right + mid.y() * up + mid.z() * dir, half);

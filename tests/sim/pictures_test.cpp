@@ -287,6 +287,16 @@ TEST(sim_Pictures, SameInputSameBytes) {
   EXPECT_GT(arrows, 200);
 }
 
+TEST(sim_Pictures, SmallestPicturesAreDrawn) {
+  PicturesConfig c = Small({1}, 10);
+  c.timelapse.width = c.timelapse.height = PicturesConfig::kMinSize;
+  c.frames.times = {1};
+  c.frames.width = c.frames.height = PicturesConfig::kMinSize;
+  const auto files = MakePictures(c, MastCraft(), {Growing("a", 0.3, 0.05)}, {});
+  EXPECT_EQ(Picture(files, "timelapse-a-t1.000.png").width, 16);
+  EXPECT_EQ(Picture(files, "frame-a-0.png").height, 16);
+}
+
 TEST(sim_Pictures, NoDataNoPlots) {
   PicturesConfig c;  // plots on, nothing else
   const auto files = MakePictures(c, MastCraft(), {Growing("a", 0.3, 0.05)}, {});
