@@ -9,6 +9,7 @@
 #include "scole/core/types.hpp"
 #include "scole/maneuver/actuation.hpp"
 #include "scole/model/model_spec.hpp"
+#include "scole/sim/pictures.hpp"
 
 namespace scole::sim {
 
@@ -102,6 +103,7 @@ struct Scenario {
   std::optional<SimulationConfig> simulation;  ///< present: a simulation run, else the modal job
   ManeuverConfig maneuver;
   ActuationConfig actuation;
+  PicturesConfig pictures;  ///< the optional `output:` section (pictures.hpp, docs/config.md)
 };
 
 /// Loads a scenario and the files it names. Throws InputError.
