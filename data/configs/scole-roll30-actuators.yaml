@@ -9,6 +9,9 @@
 #                  only the centrifugal ones remain.
 # The paper's text puts the thrusters along x0 and y0; for a roll about x0 the distributed force
 # has no x0 component (w' x r is normal to x0), so here they push along y0 and z0.
+# It writes, besides summary.json and history.csv, the paper's time-lapse per scheme (Fig. 5:
+# timelapse-<scheme>.png, the view along x0 from behind, deformations x 20), 3-D frames, the
+# plots (Figs. 4, 6, 7, 8b) and a ParaView series per scheme (motion-<scheme>.pvd).
 #   scole-sim data/configs/scole-roll30-actuators.yaml -o out/roll30
 model: ../models/scole.yaml
 environment:
@@ -39,3 +42,18 @@ simulation:
   duration: 6.0             # s
   output_step: 0.01
   solver: {method: adams, rtol: 1.0e-8, atol: 1.0e-10}
+output:
+  plots: true
+  paraview: true
+  timelapse:
+    times: [0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0]   # s
+    amplification: 20       # FACT
+    view: x                 # along x0, from behind (the y0 z0 plane)
+    up: z                   # z0 up: the antenna below the shuttle
+    width: 320
+    height: 480
+  frames:
+    times: [0.0, 1.4, 2.8]  # s: start, switch, end of the maneuver
+    amplification: 20
+    width: 1024
+    height: 768

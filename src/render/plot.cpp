@@ -55,6 +55,7 @@ std::pair<double, double> Range(const PlotPanel& panel, bool x, double pad) {
         lo = std::min(lo, v);
         hi = std::max(hi, v);
       }
+  if (!(lo <= hi)) return {0.0, 1.0};  // nothing finite (a log axis of non-positive values)
   if (hi - lo <= 1e-12 * std::max(std::abs(lo), std::abs(hi))) {
     const double w = lo == 0 ? 1 : 0.1 * std::abs(lo);
     return {lo - w, hi + w};
@@ -75,8 +76,12 @@ int OnExit(const char* message) {
 }
 
 // Draws one panel in the viewport [left, right] x [bottom, top] (normalised page coordinates).
-void DrawPanel(plstream& pls, const PlotPanel& panel, double left, double right, double bottom,
+void DrawPanel(plstream& pls, const PlotPanel& linear, double left, double right, double bottom,
                double top, double text_scale) {
+  PlotPanel panel = linear;  // a log axis: PLplot draws log10(y) with log labels
+  if (panel.log_y)
+    for (PlotSeries& s : panel.series)
+      for (double& y : s.y) y = y > 0 ? std::log10(y) : NAN;
   pls.vpor(left, right, bottom, top);
   const auto [x0, x1] = Range(panel, true, 0);
   const auto [y0, y1] = Range(panel, false, 0.05);
@@ -87,7 +92,7 @@ void DrawPanel(plstream& pls, const PlotPanel& panel, double left, double right,
   pls.box("g", 0, 0, "g", 0, 0);
   pls.width(1);
   pls.col0(kBlack);
-  pls.box("bcnst", 0, 0, "bcnstv", 0, 0);
+  pls.box("bcnst", 0, 0, panel.log_y ? "bcnstvl" : "bcnstv", 0, 0);
   pls.lab(Literal(panel.x_label).c_str(), Literal(panel.y_label).c_str(), Literal(panel.title).c_str());
 
   std::vector<PLINT> opts, text_colors, line_colors, line_styles;
@@ -175,7 +180,7 @@ void Draw(const Figure& figure, const std::string& file) {
     for (int i = 0; i < n; ++i) {
       const double band_top = H - title_px - i * band_px;  // from the bottom edge [px]
       const double top_px = band_top - (figure.panels[i].title.empty() ? 1.0 : 2.2) * ch;
-      const double bottom_px = band_top - band_px + 3.6 * ch;
+      const double bottom_px = band_top - band_px + 4.4 * ch;  // room for the x label
       DrawPanel(pls, figure.panels[i], left, right, bottom_px / H, top_px / H, scale);
     }
     if (!figure.title.empty()) {

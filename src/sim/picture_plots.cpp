@@ -119,21 +119,44 @@ std::optional<r::Figure> EnergyFigure(const PlotData& d) {
   r::Figure f;
   f.title = "Vibration energy";
   f.panels.push_back(*panel);
+  // The same on a log scale: the schemes differ by orders of magnitude (Fig. 6).
+  r::PlotPanel log = *panel;
+  log.log_y = true;
+  double peak = 0;  // eight decades below the largest value: below that is round-off
+  for (const auto& series : log.series)
+    for (double y : series.y) peak = std::max(peak, y);
+  for (auto& series : log.series)
+    for (double& y : series.y)
+      if (!(y >= 1e-8 * peak)) y = NAN;
+  log.y_label = "vibration energy, log scale [" + d.force_unit + " " + d.length_unit + "]";
+  log.legend = false;
+  f.panels.push_back(log);
   f.width = 900;
-  f.height = 560;
+  f.height = 900;
   return f;
 }
 
 /// Fig. 8b: the tangential, centrifugal and control modal forces summed over the flexible
 /// modes, a panel each, a curve per scheme.
 std::optional<r::Figure> ModalForcesFigure(const PlotData& d) {
-  const std::string unit = "[mass-normalised modal units]";
+  // Fig. 8b: per scheme, the disturbance (tangential, centrifugal) and the control modal
+  // forces, each the root-sum-square over the flexible modes (history.csv's columns).
+  const std::string y_label = "modal force [" + d.force_unit + "/√mass]";
   r::Figure f;
-  f.title = "Modal forces, summed over the flexible modes";
-  for (auto panel : {SchemePanel(d, &PlotData::Scheme::tangential, "tangential", "Σ tangential " + unit),
-                     SchemePanel(d, &PlotData::Scheme::centrifugal, "centrifugal", "Σ centrifugal " + unit),
-                     SchemePanel(d, &PlotData::Scheme::control, "control", "Σ control " + unit)})
-    if (panel) f.panels.push_back(*panel);
+  f.title = "Modal forces (root-sum-square over the flexible modes)";
+  for (std::size_t s = 0; s < d.schemes.size(); ++s) {
+    const PlotData::Scheme& sc = d.schemes[s];
+    r::PlotPanel p;
+    p.title = sc.scheme;
+    p.x_label = "t [s]";
+    p.y_label = y_label;
+    for (const auto& [y, name] : {std::pair{&sc.tangential, "tangential"}, std::pair{&sc.centrifugal, "centrifugal"},
+                                  std::pair{&sc.control, "control"}}) {
+      CheckLength(*y, d.time.size(), "plots.schemes[" + std::to_string(s) + "]." + name);
+      if (!y->empty() && AnyFinite(*y)) p.series.push_back({d.time, *y, name, std::nullopt, 1.5, false});
+    }
+    if (!p.series.empty()) f.panels.push_back(std::move(p));
+  }
   if (f.panels.empty()) return std::nullopt;
   f.width = 900;
   f.height = 300 * static_cast<int>(f.panels.size()) + 60;

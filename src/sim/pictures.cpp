@@ -527,11 +527,15 @@ void Frames(const PicturesConfig& c, const Drawing& d, const model::Spacecraft& 
 
 /// motion-<scheme>.pvd and a .vtp per output time: the undeformed structure in the body frame,
 /// the elastic displacement u (body axes) as the point field (ParaView: Warp By Vector).
-void Paraview(const Drawing& d, const std::vector<SchemeMotion>& motions, std::vector<NamedFile>& files) {
+/// One step every `step` seconds of the run (the first output time at or after each multiple).
+void Paraview(const Drawing& d, const std::vector<SchemeMotion>& motions, double step, std::vector<NamedFile>& files) {
   const r::VtkGeometry geometry{d.nodes, d.members};
   for (const auto& m : motions) {
     std::vector<r::VtkFrame> frames;
+    double next = -1e300;
     for (std::size_t k = 0; k < m.times.size(); ++k) {
+      if (m.times[k] < next - 1e-9 * std::max(step, 1.0)) continue;
+      next = step > 0 ? (std::floor(m.times[k] / step + 1e-9) + 1) * step : -1e300;
       r::VtkFrame f{m.times[k], {}};
       for (std::size_t i = 0; i < d.nodes.size(); ++i)
         f.displacement.push_back(m.displacement[k].segment<3>(6 * static_cast<Eigen::Index>(i)));
@@ -562,7 +566,7 @@ std::vector<NamedFile> MakePictures(const PicturesConfig& config, const model::S
     if (auto scene = ForceScene(drawing, data, config.timelapse))
       files.emplace_back("plot-force-distribution.png", r::EncodePng(renderer.Render(*scene)));
   }
-  if (config.paraview) Paraview(drawing, motions, files);
+  if (config.paraview) Paraview(drawing, motions, config.paraview_step, files);
   return files;
 }
 

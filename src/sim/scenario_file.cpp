@@ -130,10 +130,11 @@ PicturesConfig::Frames LoadFrames(const YamlReader& r) {
 }
 
 PicturesConfig LoadPictures(const YamlReader& r) {
-  r.ExpectMap({"plots", "paraview", "timelapse", "frames"});
+  r.ExpectMap({"plots", "paraview", "paraview_step", "timelapse", "frames"});
   PicturesConfig c;
   c.plots = r.Get("plots", c.plots);
   c.paraview = r.Get("paraview", c.paraview);
+  if (r.Has("paraview_step")) c.paraview_step = r["paraview_step"].Positive(true);
   if (r.Has("timelapse")) c.timelapse = LoadTimelapse(r["timelapse"]);
   if (r.Has("frames")) c.frames = LoadFrames(r["frames"]);
   return c;

@@ -120,6 +120,9 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
     SchemeMotion motion;                  // for the pictures
   };
   std::vector<SchemeRecord> rec(schemes.size());
+  // The deformed shapes are kept only for pictures that draw them.
+  const bool record_motion = s.pictures && (!s.pictures->timelapse.times.empty() ||
+                                            !s.pictures->frames.times.empty() || s.pictures->paraview);
   std::size_t cur = 0;
   std::vector<double> out_t, tot_energy, momentum, tangential, centrifugal;
   double dE = 0, dH = 0, peak_rate = 0;
@@ -222,6 +225,7 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
   }();
   std::string orbit_report;
   io::Json eigen_json;            // eigen_history (first-order runs with eigenvalues_at)
+  Mat eig_re, eig_fr;             // and its tables, for the plots
   std::ostringstream eigen_csv;
   double lvlh_angle = 0;  // orbit: largest angle between the body and the LVLH frame [rad]
   std::vector<std::pair<std::string, std::string>> exported;  // matrices-*.mtx
@@ -241,6 +245,8 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
         eigen_csv << "," << Fmt("%.9g", ev.real_parts[i]) << "," << Fmt("%.9g", ev.frequencies_hz[i]);
       eigen_csv << "\n";
     }
+    eig_re = re;
+    eig_fr = fr;
     eigen_json["times"] = c.eigen_times;
     eigen_json["real_parts"] = re;
     eigen_json["frequencies_hz"] = fr;
@@ -555,6 +561,7 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
           for (int k = 0; k < u.size(); ++k)
             R.peak_commands[k].second = std::max(R.peak_commands[k].second, std::abs(u[k]));
         }
+        if (!record_motion) return;
         const maneuver::AxisState a = ref.At(t);
         R.motion.times.push_back(t);
         R.motion.attitude.push_back(m.translation ? Mat3::Identity() : Mat3(Eigen::AngleAxisd(a.angle, ref.e)));
@@ -765,6 +772,44 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
     csv << "\n";
   }
   out.history_csv = csv.str();
+  if (s.pictures) {  // the output: section (pictures.hpp)
+    if (record_motion && rec.front().motion.times.empty())
+      throw InputError({}, "output",
+                       "time-lapses, frames and ParaView series draw the first-order deformation of a free-space run",
+                       std::string(ToString(c.equations)) + " in " + ToString(s.environment.type),
+                       "environment.type: space with simulation.equations: first_order or quasi_modal, or plots only");
+    PlotData pd;
+    pd.length_unit = s.model.units.length;
+    pd.force_unit = s.model.units.force;
+    for (double t : out_t) {
+      const maneuver::AxisState a = ref.At(t);
+      pd.time.push_back(t);
+      pd.theta.push_back(a.angle);
+      pd.rate.push_back(a.rate);
+      pd.accel.push_back(a.accel);
+      pd.moment.push_back(a.moment);
+    }
+    std::vector<SchemeMotion> motions;
+    for (std::size_t k = 0; k < schemes.size(); ++k) {
+      PlotData::Scheme ps;
+      ps.scheme = schemes[k].name;
+      ps.energy = rec[k].energy;
+      if (!tangential.empty()) {
+        ps.tangential = tangential;
+        ps.centrifugal = centrifugal;
+        ps.control = rec[k].control;
+      }
+      pd.schemes.push_back(std::move(ps));
+      if (record_motion) motions.push_back(std::move(rec[k].motion));
+    }
+    pd.force_distribution = force_distribution;
+    if (!c.eigen_times.empty()) {
+      pd.eigen_times = c.eigen_times;
+      pd.eigen_real_parts = eig_re;
+      pd.eigen_frequencies_hz = eig_fr;
+    }
+    for (auto& f : MakePictures(*s.pictures, sc, motions, pd)) out.matrices.push_back(std::move(f));
+  }
   out.report = rep.str();
   return out;
 }

@@ -33,6 +33,15 @@ def main(argv):
               % (kind, e["shuttle"], e["ten_actuators"], e["distributed"]))
         if not e["distributed"] < e["ten_actuators"] < e["shuttle"]:
             problems.append("30-deg roll: %s energies not ordered distributed < ten_actuators < shuttle: %r" % (kind, e))
+    # The bundled example draws what issue 6 names: a time-lapse per scheme, plots, a series.
+    out = os.path.join(work, "roll30")
+    for scheme in ("shuttle", "ten_actuators", "distributed"):
+        for name in ("timelapse-%s.png" % scheme, "motion-%s.pvd" % scheme):
+            if not os.path.isfile(os.path.join(out, name)):
+                problems.append("30-deg roll: %s not written" % name)
+    for name in ("plot-maneuver.png", "plot-energy.png", "plot-modal-forces.png", "plot-force-distribution.png"):
+        if not os.path.isfile(os.path.join(out, name)):
+            problems.append("30-deg roll: %s not written" % name)
     tr = run(sim, os.path.join(configs, "scole-translate.yaml"), os.path.join(work, "translate"))
     e = tr["energy"]["peak"]
     print("translation, peak energy: shuttle %.4g, distributed %.4g" % (e["shuttle"], e["distributed"]))

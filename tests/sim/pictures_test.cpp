@@ -391,11 +391,13 @@ class sim_OutputSection : public render::test::ScratchDir {
 };
 
 TEST_F(sim_OutputSection, Defaults) {
-  const Scenario s = Load("");
-  EXPECT_TRUE(s.pictures.plots);
-  EXPECT_FALSE(s.pictures.paraview);
-  EXPECT_TRUE(s.pictures.timelapse.times.empty());
-  EXPECT_TRUE(s.pictures.frames.times.empty());
+  EXPECT_FALSE(Load("").pictures);  // no output: section, no pictures
+  const Scenario s = Load("output: {}\n");
+  ASSERT_TRUE(s.pictures);
+  EXPECT_TRUE(s.pictures->plots);
+  EXPECT_FALSE(s.pictures->paraview);
+  EXPECT_TRUE(s.pictures->timelapse.times.empty());
+  EXPECT_TRUE(s.pictures->frames.times.empty());
 }
 
 TEST_F(sim_OutputSection, EveryKey) {
@@ -405,7 +407,8 @@ TEST_F(sim_OutputSection, EveryKey) {
       "  paraview: true\n"
       "  timelapse: {times: [0, 1.5, 3], amplification: 50, view: -y, up: [0, 0, 2], width: 300, height: 400}\n"
       "  frames: {times: [1], amplification: 20, width: 640, height: 480}\n");
-  const PicturesConfig& p = s.pictures;
+  ASSERT_TRUE(s.pictures);
+  const PicturesConfig& p = *s.pictures;
   EXPECT_FALSE(p.plots);
   EXPECT_TRUE(p.paraview);
   EXPECT_EQ(p.timelapse.times, (std::vector<double>{0, 1.5, 3}));
@@ -534,7 +537,9 @@ TEST_F(sim_ScolePictures, EveryKindOfPicture) {
     for (const char* name : {"plot-maneuver.png", "plot-energy.png", "plot-modal-forces.png", "plot-force-distribution.png",
                              "plot-eigenvalues.png"})
       EXPECT_GT(Picture(files, name).width, 0) << name;
-    EXPECT_EQ(files.size(), 2u * (6 + 2 + 81 + 1) + 5);
+    // Per scheme: 5 instants + composite, 2 frames, the ParaView series one step every 0.1 s
+    // (the default paraview_step) of the 81 outputs 0.05 s apart: 41 .vtp + the .pvd; 5 plots.
+    EXPECT_EQ(files.size(), 2u * (6 + 2 + 41 + 1) + 5);
   }
 }
 

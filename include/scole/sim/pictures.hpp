@@ -71,6 +71,7 @@ struct PicturesConfig {
     int width = 1024, height = 768;
   } frames;
   bool paraview = false;                ///< DIR/motion-<scheme>.pvd + .vtp files
+  double paraview_step = 0.1;           ///< [s] between the series' steps (0: every output time)
 };
 
 /// A file of the run's results: name in the output directory, content (text or PNG bytes).

@@ -103,7 +103,7 @@ struct Scenario {
   std::optional<SimulationConfig> simulation;  ///< present: a simulation run, else the modal job
   ManeuverConfig maneuver;
   ActuationConfig actuation;
-  PicturesConfig pictures;  ///< the optional `output:` section (pictures.hpp, docs/config.md)
+  std::optional<PicturesConfig> pictures;  ///< the `output:` section, if any (pictures.hpp, docs/config.md)
 };
 
 /// Loads a scenario and the files it names. Throws InputError.
