@@ -1,0 +1,34 @@
+# Fig. 8 of the paper: the 180-degree roll (M_max = 60 lb-ft, lambda = 10 1/s, about x0 through B)
+# produced by distributed forces (Eq. 56), beside the same roll from the shuttle alone. The
+# shuttle-only roll leaves the small-motion range (the run warns: 1.02 ft, 0.133 rad); with the
+# distributed forces only the centrifugal loads deform the appendage (0.20 ft, 0.035 rad):
+# timelapse-distributed.png is Fig. 8a, plot-modal-forces.png Fig. 8b.
+#   scole-sim data/configs/scole-roll180-distributed.yaml -o out/roll180-distributed
+model: ../models/scole.yaml
+environment:
+  type: space
+maneuver:
+  type: bang_bang
+  axis: x
+  angle_deg: 180
+  max_moment: 60            # lb ft
+  actuator_rate: 10         # 1/s
+  about: B
+actuation:
+  schemes:
+    - {name: shuttle, type: shuttle}
+    - {name: distributed, type: distributed}
+simulation:
+  equations: quasi_modal
+  modes: 20
+  duration: 6.0
+  solver: {method: adams, rtol: 1.0e-8, atol: 1.0e-10}
+output:
+  plots: true
+  timelapse:
+    times: [0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 5.0]   # s
+    amplification: 10       # FACT
+    view: x
+    up: z
+    width: 320
+    height: 480
