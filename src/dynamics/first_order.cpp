@@ -211,15 +211,26 @@ QuasiModal::QuasiModal(const InertiaIntegrals& ii, Stiffening stiffening, int mo
   const FirstOrderFree full(ii, stiffening, damping_ratio);
   const int N = full.dof();
   nm_ = std::min(modes, N);
-  // Pre-maneuver modes (Eq. 64): K_0 = diag(0, 0, K_A), M of Eq. 51c.
-  std::vector<Triplet> t;
-  for (int k = 0; k < ii.K_A.outerSize(); ++k)
-    for (SpMat::InnerIterator it(ii.K_A, k); it; ++it) t.emplace_back(6 + it.row(), 6 + it.col(), it.value());
-  SpMat K0(N, N);
-  K0.setFromTriplets(t.begin(), t.end());
-  const fe::ModalResult r = fe::LowestModes(K0, SpMat(full.M().sparseView()), nm_, -1e-6);
-  X_ = r.eigenvectors;
-  lambda_ = r.eigenvalues;
+  // Pre-maneuver modes (Eq. 64): K_0 = diag(0, 0, K_A), M of Eq. 51c. Six rigid-body modes
+  // (lambda = 0): x = [L_r^-T; 0], M_rr = L_r L_r^T. The flexible ones with the rigid
+  // coordinates condensed out (their rows of Eq. 64 have no stiffness: M_rr x_r'' + M_rq q'' = 0,
+  // x_r = -M_rr^-1 M_rq q): K_A q = lambda (M_A - M_qr M_rr^-1 M_rq) q, K_A positive definite
+  // (the appendage clamped to the body), so a shift-invert Lanczos at zero finds them without
+  // the near-singular shift a free-free solve needs.
+  const Mat& M = full.M();
+  const Eigen::LLT<Mat> Lr(M.topLeftCorner(6, 6));
+  const Mat Lr_inv_T = Lr.matrixU().solve(Mat::Identity(6, 6));  // L_r^-T
+  const int nf = std::max(0, nm_ - 6);
+  X_ = Mat::Zero(N, nm_);
+  lambda_ = Vec::Zero(nm_);
+  X_.topLeftCorner(6, std::min(6, nm_)) = Lr_inv_T.leftCols(std::min(6, nm_));
+  if (nf > 0) {
+    const Mat U = M.bottomLeftCorner(ii.n, 6) * Lr_inv_T;  // U U^T = M_qr M_rr^-1 M_rq
+    const fe::ModalResult r = fe::LowestModesSpd(ii.K_A, ii.M_A, U, nf);
+    X_.bottomRightCorner(ii.n, nf) = r.eigenvectors;
+    X_.topRightCorner(6, nf) = -Lr.solve(M.topRightCorner(6, ii.n) * r.eigenvectors);
+    lambda_.tail(nf) = r.eigenvalues;
+  }
   I_ = Mat::Identity(nm_, nm_);
   projected_ = Project(ii, X_.bottomRows(ii.n));
   op_ = std::make_unique<FirstOrderFree>(projected_, stiffening);

@@ -148,6 +148,78 @@ ModalResult SpectraModes(const SpMat& K, const SpMat& M, int count, double shift
 }
 }  // namespace
 
+namespace {
+// Spectra operators for K x = lambda (M - U U^T) x at shift 0: y = K^-1 x, and y = (M - U U^T) x.
+class InverseK {
+ public:
+  using Scalar = double;
+  explicit InverseK(const SpMat& K) : n_(K.rows()), llt_(K) {
+    if (llt_.info() != Eigen::Success)
+      throw NumericalError("sparse Cholesky of a stiffness that should be positive definite failed",
+                           "CHOLESKY_FAILED");
+  }
+  Eigen::Index rows() const { return n_; }
+  Eigen::Index cols() const { return n_; }
+  void set_shift(double sigma) {
+    if (sigma != 0) throw NumericalError("LowestModesSpd runs at shift 0 only", "SPECTRA_SHIFT");
+  }
+  void perform_op(const double* x, double* y) const {
+    Eigen::Map<Vec>(y, n_) = llt_.solve(Eigen::Map<const Vec>(x, n_));
+  }
+
+ private:
+  Eigen::Index n_;
+  Eigen::SimplicialLLT<SpMat> llt_;
+};
+class MassMinusLowRank {
+ public:
+  using Scalar = double;
+  MassMinusLowRank(const SpMat& M, const Mat& U) : M_(M), U_(U) {}
+  Eigen::Index rows() const { return M_.rows(); }
+  Eigen::Index cols() const { return M_.cols(); }
+  void perform_op(const double* x, double* y) const {
+    const Eigen::Map<const Vec> xv(x, M_.rows());
+    Eigen::Map<Vec> yv(y, M_.rows());
+    yv = M_ * xv - U_ * (U_.transpose() * xv);
+  }
+
+ private:
+  const SpMat& M_;
+  const Mat& U_;
+};
+}  // namespace
+
+ModalResult LowestModesSpd(const SpMat& K, const SpMat& M, const Mat& U, int count) {
+  const int n = static_cast<int>(K.rows());
+  count = std::min(count, n);
+  ModalResult r;
+  if (count <= 0) return r;
+  InverseK op(K);
+  MassMinusLowRank bop(M, U);
+  if (n <= count + 2) {  // too small for Lanczos: dense
+    const Mat Md = Mat(M) - U * U.transpose();
+    Eigen::GeneralizedSelfAdjointEigenSolver<Mat> es(Mat(K), Md);
+    if (es.info() != Eigen::Success) throw NumericalError("dense generalized eigensolver failed", "EIGEN_NO_CONVERGENCE");
+    r.eigenvalues = es.eigenvalues().head(count);
+    r.eigenvectors = es.eigenvectors().leftCols(count);
+    return r;
+  }
+  const int ncv = std::min(n, std::max(2 * count + 1, count + 30));
+  Spectra::SymGEigsShiftSolver<InverseK, MassMinusLowRank, Spectra::GEigsMode::ShiftInvert> solver(op, bop, count,
+                                                                                                  ncv, 0.0);
+  solver.init();
+  const int nconv = solver.compute(Spectra::SortRule::LargestMagn, 1000, 1e-12);
+  if (solver.info() != Spectra::CompInfo::Successful || nconv < count)
+    throw NumericalError("shift-invert Lanczos did not converge (" + std::to_string(nconv) + " of " +
+                             std::to_string(count) + " eigenpairs)",
+                         "SPECTRA_NOT_CONVERGING");
+  r.eigenvalues = solver.eigenvalues();
+  r.eigenvectors = solver.eigenvectors();
+  r.iterations = static_cast<int>(solver.num_iterations());
+  SortAscending(r);
+  return r;
+}
+
 Vec FrequenciesHz(const Vec& ev) {
   Vec f(ev.size());
   for (Eigen::Index i = 0; i < ev.size(); ++i)
