@@ -49,15 +49,18 @@ BENCHMARK(BM_Nonlinear20ClampedModes)->Arg(6)->Arg(8)->Unit(benchmark::kMillisec
 
 // The 30-degree roll of Figs. 5-7 with the three actuation schemes (three integrations), as the
 // command `scole-sim data/configs/scole-roll30-actuators.yaml` runs it.
+// Arg 0: the computation alone; arg 1: with the example's pictures (time-lapses, frames, plots,
+// ParaView series).
 void BM_Roll30ThreeSchemes(benchmark::State& state) {
-  const scole::sim::Scenario s =
+  scole::sim::Scenario s =
       scole::sim::LoadScenario(std::string(SCOLE_SOURCE_DIR) + "/data/configs/scole-roll30-actuators.yaml");
+  if (state.range(0) == 0) s.pictures.reset();
   for (auto _ : state) {
     const auto r = scole::sim::RunSimulationJob(s);
     benchmark::DoNotOptimize(r.history_csv.data());
   }
 }
-BENCHMARK(BM_Roll30ThreeSchemes)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Roll30ThreeSchemes)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // Full FE order (180 DOFs): BDF at order 2 (undamped stiff modes), the N x N Newton solver.
 void BM_FirstOrderFullBdf2(benchmark::State& state) {
