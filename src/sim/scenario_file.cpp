@@ -224,11 +224,10 @@ ActuationConfig ReadActuation(const YamlReader& r, const Scenario& s) {
                   "rank " + std::to_string(lu.rank()) + " of 6",
                   "forces and moments whose resultants span all six directions (e.g. shuttle_actuators: true)");
     }
-    if (sc.type != maneuver::SchemeSpec::Type::kShuttle &&
-        (s.environment.type != EnvironmentType::kSpace || !s.simulation ||
-         s.simulation->equations == SimulationConfig::Equations::kNonlinear))
-      e["type"].Fail("forces on the appendage are built for the free-space first-order equations", t,
-                     "shuttle, or environment.type: space with simulation.equations: first_order or quasi_modal");
+    if (sc.type != maneuver::SchemeSpec::Type::kShuttle && s.environment.type != EnvironmentType::kSpace)
+      e["type"].Fail(std::string("forces on the appendage are built for free space (in ") +
+                         ToString(s.environment.type) + " the maneuver's moment acts on the body)",
+                     t, "shuttle, or environment.type: space");
     a.schemes.push_back(sc);
   }
   if (s.maneuver.type == ManeuverConfig::Type::kNone) r.Fail("actuation schemes need a maneuver");

@@ -346,7 +346,6 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
     opt.damping_ratio = c.damping_ratio;
     if (orbit) opt.earth_gm = s.model.units.earth_gm;
     if (ref.profile) opt.loads = zero_order(iin);
-    dynamics::NonlinearFree sys(iin, opt);
     setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     dof = 6 + iin.n;
     Vec q0 = Vec::Zero(iin.n);
@@ -381,6 +380,21 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
       linearized_outputs([&](double t) { return dynamics::Linearize(*bare, orbit_reference(t)); },
                          "Eq. 50 with the orbit's gravity terms (linearised from Eq. 18), x = [R_1 | beta | q]");
     }
+    // One integration per actuation scheme (free space): the zero-order resultant on the
+    // body as for the shuttle, plus the scheme's elastic forces Q_1 = H g(t) on q (reduced by
+    // the clamped modes), following the planned reference in time (open loop).
+    for (cur = 0; cur < schemes.size(); ++cur) {
+    const maneuver::Actuation act(sc, schemes[cur]);
+    const Mat Hq = Xc.size() ? Mat(Xc.transpose() * act.H()) : act.H();
+    opt.loads = ref.profile ? zero_order(iin) : decltype(opt.loads)();
+    if (ref.profile && schemes[cur].type != maneuver::SchemeSpec::Type::kShuttle)
+      opt.loads = [&, base = zero_order(iin)](double t, const Eigen::Ref<const Vec>& y, dynamics::Loads& L) {
+        base(t, y, L);
+        dynamics::ReferenceMotion r;
+        ref.Motion(t, r);
+        L.q.noalias() += Hq * act.Basis({r.dV + r.w.cross(r.V), r.w, r.dw});
+      };
+    dynamics::NonlinearFree sys(iin, opt);
     const Vec y0 = dynamics::MakeFreeState(sys, R0, att, q0, V0, w0, Vec());
     const double E0 = sys.Energy(y0);
     const Vec3 H0 = sys.AngularMomentum(y0);
@@ -407,7 +421,14 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
       const Vec qr = y.segment(sys.q_at(), sys.n());
       track(Xc.size() ? Vec(Xc * qr) : qr);
     });
-    stats = cv.stats();
+    if (!res.ok) break;
+    const integrate::CvodeStats st = cv.stats();
+    stats.steps += st.steps;
+    stats.rhs_evals += st.rhs_evals;
+    stats.jac_evals += st.jac_evals;
+    stats.lin_setups += st.lin_setups;
+    }
+    cur = 0;
   } else if (lab || orbit) {
     // The first-order equations of the nonlinear ones (linearize.hpp), in the nonlinear model's
     // reduced coordinates, tabulated along the rigid reference every half output step and

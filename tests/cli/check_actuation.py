@@ -5,6 +5,11 @@ usage: check_actuation.py SCOLE_SIM CONFIG_DIR WORK_DIR
 
 - 30-degree roll (scole-roll30-actuators.yaml): final vibration energy
   distributed < ten actuators < shuttle only, and the peak energies in the same order.
+- The same roll with the nonlinear equations (20 clamped modes as admissible functions, the
+  schemes' forces applied open loop along the planned reference): the final energy of each
+  scheme equals the quasi-modal one to max(theta^2, 1e-4) relative, theta the largest elastic
+  rotation of that run (the size of the terms the first-order equations drop; the floor is the
+  difference between the two 20-vector bases, clamped and pre-maneuver modes).
 - Translation (scole-translate.yaml): the distributed force m(p) a_0(t) of Eq. 61 excites no
   flexible mode: its energy is round-off (below 1e-12 of the shuttle-only run's peak; the
   quasi-modal state is ~1e-16 of the forcing, squared in the energy).
@@ -33,6 +38,25 @@ def main(argv):
               % (kind, e["shuttle"], e["ten_actuators"], e["distributed"]))
         if not e["distributed"] < e["ten_actuators"] < e["shuttle"]:
             problems.append("30-deg roll: %s energies not ordered distributed < ten_actuators < shuttle: %r" % (kind, e))
+    # Nonlinear against first order (quasi-modal), same maneuver and schemes, no pictures.
+    with open(os.path.join(configs, "scole-roll30-actuators.yaml"), encoding="utf-8") as f:
+        text = f.read()
+    text = text.split("\noutput:")[0].replace("equations: quasi_modal", "equations: nonlinear")
+    text = text.replace("model: ../models/", "model: " + os.path.join(os.path.abspath(configs), "..", "models") + "/")
+    os.makedirs(work, exist_ok=True)
+    nl_config = os.path.join(work, "roll30-nonlinear.yaml")
+    with open(nl_config, "w", encoding="utf-8") as f:
+        f.write(text)
+    nl = run(sim, nl_config, os.path.join(work, "roll30-nonlinear"))
+    for scheme, e_qm in roll["energy"]["final"].items():
+        e_nl = nl["energy"]["final"][scheme]
+        theta = nl["validity"]["by_scheme"][scheme]["max_rotation_rad"]
+        tol = max(theta * theta, 1e-4)
+        rel = abs(e_nl - e_qm) / e_qm
+        print("30-deg roll, %s: final energy nonlinear %.6g, quasi-modal %.6g (relative %.1e, allowed %.1e)"
+              % (scheme, e_nl, e_qm, rel, tol))
+        if not rel <= tol:
+            problems.append("30-deg roll, %s: nonlinear and first-order energies differ by %.2e > %.2e" % (scheme, rel, tol))
     # The bundled example draws what issue 6 names: a time-lapse per scheme, plots, a series.
     out = os.path.join(work, "roll30")
     for scheme in ("shuttle", "ten_actuators", "distributed"):
