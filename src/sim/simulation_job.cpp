@@ -777,6 +777,12 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
     csv << ",modal force tangential [rss],modal force centrifugal [rss]";
     for (const auto& sc_k : schemes) csv << ",modal force control " << sc_k.name << " [rss]";
   }
+  // Free space: the three components of the zero-order moment about the rotation point (Eq. 57:
+  // a rotation about a non-principal axis needs moments about the other two axes too).
+  const bool moments = ref.profile && !m.translation && s.environment.type == EnvironmentType::kSpace;
+  const maneuver::Actuation zero_order_loads(sc, {"shuttle", maneuver::SchemeSpec::Type::kShuttle, {}});
+  if (moments)
+    for (const char* a : {"x", "y", "z"}) csv << ",M_0" << a << " [" << moment_unit << "]";
   if (nonlinear) csv << ",total energy [" << energy_unit << "]"
                      << (lab ? ",|w_B| [" + s.model.units.length + "]" : std::string(",|H| [angular momentum]"));
   csv << "\n";
@@ -788,6 +794,13 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
     if (modal) {
       csv << "," << Fmt("%.8g", tangential[i]) << "," << Fmt("%.8g", centrifugal[i]);
       for (const SchemeRecord& R : rec) csv << "," << Fmt("%.8g", i < R.control.size() ? R.control[i] : NAN);
+    }
+    if (moments) {
+      dynamics::ReferenceMotion r;
+      ref.Motion(out_t[i], r);
+      const maneuver::Vec6 b = zero_order_loads.Required({r.dV + r.w.cross(r.V), r.w, r.dw});
+      const Vec3 MP = b.tail<3>() - ref.P.cross(b.head<3>());  // about P
+      for (int k = 0; k < 3; ++k) csv << "," << Fmt("%.8g", MP[k]);
     }
     if (nonlinear) csv << "," << Fmt("%.12g", tot_energy[i]) << "," << Fmt("%.12g", momentum[i]);
     csv << "\n";
