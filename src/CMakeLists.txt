@@ -33,7 +33,7 @@ scole_module(dynamics SOURCES dynamics/inertia_integrals.cpp dynamics/flexible_b
 scole_module(maneuver SOURCES maneuver/profile.cpp maneuver/actuation.cpp DEPS scole::model)
 scole_module(io SOURCES io/yaml_reader.cpp io/model_file.cpp io/urdf_reader.cpp io/json.cpp
              DEPS scole::model PRIVATE_DEPS yaml-cpp::yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge)
-scole_module(sim SOURCES sim/scenario_file.cpp sim/modal_job.cpp sim/simulation_job.cpp
+scole_module(sim SOURCES sim/scenario_file.cpp sim/modal_job.cpp sim/simulation_job.cpp sim/job.cpp sim/run_nonlinear.cpp sim/run_linear.cpp
                          sim/pictures.cpp sim/picture_plots.cpp
              DEPS scole::io scole::dynamics scole::maneuver
              PRIVATE_DEPS yaml-cpp::yaml-cpp scole::render)
