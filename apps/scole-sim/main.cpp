@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
       const scole::sim::SimulationJobResult r = scole::sim::RunSimulationJob(scenario);
       out.Add("summary.json", r.summary.Dump());
       out.Add("history.csv", r.history_csv);
-      for (const auto& [name, text] : r.matrices) out.Add(name, text);
+      for (const auto& [name, text] : r.files) out.Add(name, text);
       report = r.report;
     } else {
       const scole::sim::ModalJobResult r = scole::sim::RunModalJob(scenario);

@@ -154,8 +154,8 @@ SimulationJobResult Job::Summarise() {
     }
   }
   if (!exported.empty()) {
-    out.matrices = exported;
-    j["simulation"]["exported_matrices"] = static_cast<int>(out.matrices.size());
+    out.files = exported;
+    j["simulation"]["exported_matrices"] = static_cast<int>(exported.size());
   }
   // Fig. 7: the distributed scheme's force over the structure per unit angular acceleration
   // (a rotation in free space): nodal loads of m(p) (w' x r) about the maneuver's pivot.
@@ -180,14 +180,14 @@ SimulationJobResult Job::Summarise() {
     f << "body,0,0,0," << Fmt("%.8g", Fb[0]) << "," << Fmt("%.8g", Fb[1]) << "," << Fmt("%.8g", Fb[2])
       << ",body force at O (its moment: " << Fmt("%.6g", Mb[0]) << " " << Fmt("%.6g", Mb[1]) << " "
       << Fmt("%.6g", Mb[2]) << ")\n";
-    out.matrices.emplace_back("force-distribution.csv", f.str());
+    out.files.emplace_back("force-distribution.csv", f.str());
   }
   if (!c.eigen_times.empty()) {
     j["eigen_history"] = eigen_json;
     std::ostringstream head;
     head << "time [s]";
     for (int i = 1; i <= c.eigen_count; ++i) head << ",mode " << i << " real part [1/s],mode " << i << " frequency [Hz]";
-    out.matrices.emplace_back("eigen-history.csv", head.str() + "\n" + eigen_csv.str());
+    out.files.emplace_back("eigen-history.csv", head.str() + "\n" + eigen_csv.str());
     rep << "eigenvalues: " << c.eigen_times.size() << " instants, " << c.eigen_count
         << " modes each (summary.json eigen_history, eigen-history.csv)\n";
   }
@@ -271,7 +271,7 @@ SimulationJobResult Job::Summarise() {
       pd.eigen_real_parts = eig_re;
       pd.eigen_frequencies_hz = eig_fr;
     }
-    for (auto& f : MakePictures(*s.pictures, sc, motions, pd)) out.matrices.push_back(std::move(f));
+    for (auto& f : MakePictures(*s.pictures, sc, motions, pd)) out.files.push_back(std::move(f));
   }
   out.report = rep.str();
   return out;

@@ -17,8 +17,9 @@ struct SimulationJobResult {
   io::Json summary;         ///< summary.json (docs/results.md)
   std::string history_csv;  ///< history.csv
   std::string report;
-  /// Exported matrices: file name -> Matrix Market text (matrices-t<time>-<name>.mtx).
-  std::vector<std::pair<std::string, std::string>> matrices;
+  /// The run's other files, name -> content: matrices-t<time>-<name>.mtx (Matrix Market),
+  /// eigen-history.csv, force-distribution.csv, the pictures (PNG bytes, ParaView XML).
+  std::vector<std::pair<std::string, std::string>> files;
 };
 
 /// Called at every output time with the simulated time and the run's end time [s] (for a
