@@ -86,6 +86,7 @@ int main(int argc, char** argv) {
       const scole::sim::ModalJobResult r = scole::sim::RunModalJob(scenario);
       out.Add("summary.json", r.summary.Dump());
       out.Add("modes.csv", r.modes_csv);
+      for (const auto& [name, bytes] : r.files) out.Add(name, bytes);
       report = r.report;
     }
     if (!a.out_dir.empty()) out.Commit();

@@ -7,3 +7,7 @@ environment:
 modes:
   count: 20
 reference: ../reference/scole-paper.yaml
+# The ten flexible modes of Table 4 column 2 as pictures: mode-7.png ... mode-16.png (modes 1-6
+# are the rigid-body ones, not drawn) and modes.png, all ten in rows of four.
+output:
+  modes: {count: 10, amplification: 0.15, view: x, up: -z}

@@ -9,6 +9,7 @@
 
 #include "scole/model/modes.hpp"
 #include "scole/model/statics.hpp"
+#include "scole/sim/pictures.hpp"
 
 namespace scole::sim {
 namespace {
@@ -181,6 +182,15 @@ ModalJobResult RunModalJob(const Scenario& s) {
   if (paper_f) {
     j["paper"]["source"] = ref->source;
     j["paper"]["frequencies_hz"] = *paper_f;
+  }
+  if (s.pictures) {  // the mode shapes as full-DOF nodal displacements u = T x (cable included)
+    std::vector<Vec> shapes;
+    std::vector<double> frequencies;
+    for (Eigen::Index k = 0; k < modes.shapes.cols(); ++k) {
+      shapes.push_back(sc.T() * modes.shapes.col(k));
+      frequencies.push_back(modes.frequencies_hz[k]);
+    }
+    out.files = MakeModePictures(*s.pictures, sc, shapes, frequencies);
   }
   out.modes_csv = csv.str();
   out.report = rep.str();

@@ -1,5 +1,6 @@
 // MakePictures (pictures.hpp): the run's motions turned into render scenes (time-lapse, 3-D
-// frames, the force distribution), PLplot figures (picture_plots.cpp) and ParaView series.
+// frames, the force distribution), PLplot figures (picture_plots.cpp) and ParaView series;
+// MakeModePictures: the modal job's mode shapes, drawn as time-lapse instants and frames.
 // The dynamics never sees the renderer; this file is where the two meet (docs/rendering.md,
 // "Pictures of a run").
 #include "scole/sim/pictures.hpp"
@@ -310,23 +311,22 @@ void AddEdges(std::vector<r::Polyline>& to, const std::vector<std::array<Vec3, 2
   for (const auto& e : edges) to.push_back({{R * e[0] + t, R * e[1] + t}, color, kLineWidth, dashed, 8});
 }
 
-/// One instant: the rigid reference dashed grey, then the deformed structure solid on top
-/// (members red, the body's outline blue), the scheme and FACT at the top, the time below.
-r::Scene TimelapseScene(const Drawing& d, const Placed& p, const PicturesConfig::Timelapse& c,
-                        const std::string& scheme, double t) {
+/// One drawn shape (a time-lapse instant, a mode): the rigid reference dashed grey, then the
+/// deformed structure (displacement x fact) solid on top (members red, the body's outline
+/// blue), `top` at the top and `bottom` below.
+r::Scene ShapeScene(const Drawing& d, const Placed& p, double fact, int width, int height, const std::string& top,
+                    const std::string& bottom) {
   r::Scene s;
-  const r::DeformedShape shape = r::MakeDeformedShape(p.rigid, p.displacement, d.members, c.amplification,
-                                                      kMemberColor, kLineWidth);
+  const r::DeformedShape shape = r::MakeDeformedShape(p.rigid, p.displacement, d.members, fact, kMemberColor, kLineWidth);
   s.polylines = shape.rigid;
   AddEdges(s.polylines, d.body_edges, p.body_rigid_R, p.body_rigid_t, kRigidColor, true);
   s.polylines.insert(s.polylines.end(), shape.deformed.begin(), shape.deformed.end());
   AddEdges(s.polylines, d.body_edges, p.body_R, p.body_t, kBodyColor, false);
-  const double size = LabelSize(c.height);
-  const double cx = c.width / 2.0;
-  s.labels.push_back({scheme + ":  deformation × " + Format("%g", c.amplification), cx, 0.5 * size, size,
-                      r::Label::Align::kCenter, {}});
-  s.labels.push_back({"t = " + Format("%.3f", t) + " s", cx, c.height - 1.6 * size, size, r::Label::Align::kCenter, {}});
-  s.image = {c.width, c.height, {1, 1, 1, 1}, 3};
+  const double size = LabelSize(height);
+  const double cx = width / 2.0;
+  s.labels.push_back({top, cx, 0.5 * size, size, r::Label::Align::kCenter, {}});
+  s.labels.push_back({bottom, cx, height - 1.6 * size, size, r::Label::Align::kCenter, {}});
+  s.image = {width, height, {1, 1, 1, 1}, 3};
   return s;
 }
 
@@ -338,15 +338,16 @@ std::vector<Vec3> PolylinePoints(const std::vector<r::Scene>& scenes) {
   return out;
 }
 
-/// The images side by side, left to right (all of the same height).
-r::Image SideBySide(const std::vector<r::Image>& images) {
-  int width = 0;
-  for (const auto& im : images) width += im.width;
-  r::Image out(width, images.front().height);
-  int x0 = 0;
-  for (const auto& im : images) {
-    for (int y = 0; y < im.height; ++y) std::copy_n(im.at(0, y), 4 * im.width, out.at(x0, y));
-    x0 += im.width;
+/// The images (all of one size) in rows of `columns`, left to right, top to bottom; the cells
+/// of a last, shorter row are left white. columns >= images.size(): side by side.
+r::Image Grid(const std::vector<r::Image>& images, std::size_t columns) {
+  const int w = images.front().width, h = images.front().height;
+  const std::size_t cols = std::min(columns, images.size()), rows = (images.size() + cols - 1) / cols;
+  r::Image out(static_cast<int>(cols) * w, static_cast<int>(rows) * h);
+  std::fill(out.rgba.begin(), out.rgba.end(), std::uint8_t{255});
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    const int x0 = static_cast<int>(i % cols) * w, y0 = static_cast<int>(i / cols) * h;
+    for (int y = 0; y < h; ++y) std::copy_n(images[i].at(0, y), 4 * w, out.at(x0, y0 + y));
   }
   return out;
 }
@@ -354,11 +355,11 @@ r::Image SideBySide(const std::vector<r::Image>& images) {
 // --- 3-D frames -------------------------------------------------------------------------------------
 
 /// One perspective frame: members as tubes, the body's mesh, lumped masses as small solids (at
-/// their deformed places), the rigid reference as thin dashed lines, and the legend.
-r::Scene FrameScene(const Drawing& d, const Placed& p, const PicturesConfig::Frames& c, const std::string& scheme,
-                    double t) {
+/// their deformed places, displacement x fact), the rigid reference as thin dashed lines, and
+/// the legend: `title` and `subtitle` at the top left.
+r::Scene FrameScene(const Drawing& d, const Placed& p, double fact, int width, int height, const std::string& title,
+                    const std::string& subtitle) {
   r::Scene s;
-  const double fact = c.amplification;
   if (!d.body.vertices.empty()) {
     r::TriangleMesh body = r::Transformed(d.body, p.body_R, p.body_t);
     body.color = kPlateColor;
@@ -373,18 +374,16 @@ r::Scene FrameScene(const Drawing& d, const Placed& p, const PicturesConfig::Fra
     s.solids.push_back({r::Solid::Shape::kSphere, p.Deformed(n, fact), kMassSize * d.span, kMassColor});
   for (auto& l : r::MakeDeformedShape(p.rigid, p.displacement, d.members, 0, kMemberColor, 1.5).rigid)
     s.polylines.push_back(std::move(l));
-  const double size = std::clamp(c.height / 36.0, 11.0, 36.0);
-  s.labels.push_back({scheme + ",  t = " + Format("%.3f", t) + " s", 0.6 * size, 0.6 * size, size,
-                      r::Label::Align::kLeft, {}});
-  s.labels.push_back({"deformation × " + Format("%g", fact) + "   (dashed: rigid reference)", 0.6 * size,
-                      2.0 * size, 0.8 * size, r::Label::Align::kLeft, {}});
-  s.image = {c.width, c.height, {1, 1, 1, 1}, 3};
+  const double size = std::clamp(height / 36.0, 11.0, 36.0);
+  s.labels.push_back({title, 0.6 * size, 0.6 * size, size, r::Label::Align::kLeft, {}});
+  s.labels.push_back({subtitle, 0.6 * size, 2.0 * size, 0.8 * size, r::Label::Align::kLeft, {}});
+  s.image = {width, height, {1, 1, 1, 1}, 3};
   return s;
 }
 
-/// One perspective camera for all frames (from behind `view`, to the side and above, `up` on
-/// top), distanced so that every frame fits.
-r::Camera FitFrames(const std::vector<r::Scene>& frames, const PicturesConfig::Timelapse& look) {
+/// One perspective camera for all frames (from behind `look_view`, to the side and above,
+/// `look_up` on top), distanced so that every frame fits.
+r::Camera FitFrames(const std::vector<r::Scene>& frames, const Vec3& look_view, const Vec3& look_up) {
   r::Scene all;
   for (const auto& f : frames) {
     all.meshes.insert(all.meshes.end(), f.meshes.begin(), f.meshes.end());
@@ -393,8 +392,8 @@ r::Camera FitFrames(const std::vector<r::Scene>& frames, const PicturesConfig::T
     all.polylines.insert(all.polylines.end(), f.polylines.begin(), f.polylines.end());
   }
   all.image = frames.front().image;
-  const Vec3 view = look.view.normalized();
-  const Vec3 up = (look.up - look.up.dot(view) * view).normalized();
+  const Vec3 view = look_view.normalized();
+  const Vec3 up = (look_up - look_up.dot(view) * view).normalized();
   const Vec3 dir = (view + 0.8 * view.cross(up) - 0.45 * up).normalized();
   all.camera = r::Camera::Perspective(-dir, Vec3::Zero(), up, 30);
   r::FitCamera(all, 0.04);
@@ -451,11 +450,20 @@ void CheckSize(int v, const std::string& key) {
         std::to_string(PicturesConfig::kMinSize) + " to " + std::to_string(PicturesConfig::kMaxSize) + " px");
 }
 
+/// A view direction and an up direction not parallel to it; `key`: "output.timelapse" etc.
+void CheckLook(const Vec3& view, const Vec3& up, const std::string& key) {
+  if (!(view.norm() > 0) || !view.allFinite()) Bad(key + ".view", "not a direction", "", "a non-zero vector");
+  if (!(view.normalized().cross(up).norm() > 1e-6 * up.norm()))
+    Bad(key + ".up", "the up direction is parallel to the view direction", "", "a direction not parallel to 'view'");
+}
+
 void CheckConfig(const PicturesConfig& c) {
   CheckSize(c.timelapse.width, "output.timelapse.width");
   CheckSize(c.timelapse.height, "output.timelapse.height");
   CheckSize(c.frames.width, "output.frames.width");
   CheckSize(c.frames.height, "output.frames.height");
+  CheckSize(c.modes.width, "output.modes.width");
+  CheckSize(c.modes.height, "output.modes.height");
   for (const auto& [times, key] : {std::pair{&c.timelapse.times, "output.timelapse.times"},
                                    std::pair{&c.frames.times, "output.frames.times"}})
     if (times->size() > std::size_t(PicturesConfig::kMaxInstants))
@@ -467,11 +475,19 @@ void CheckConfig(const PicturesConfig& c) {
   for (const auto& [v, key] : {std::pair{c.timelapse.amplification, "output.timelapse.amplification"},
                                std::pair{c.frames.amplification, "output.frames.amplification"}})
     if (!(std::isfinite(v) && v >= 0)) Bad(key, "out of range", Format("%g", v), "a finite number >= 0");
-  if (!(c.timelapse.view.norm() > 0) || !c.timelapse.view.allFinite())
-    Bad("output.timelapse.view", "not a direction", "", "a non-zero vector");
-  if (!(c.timelapse.view.normalized().cross(c.timelapse.up).norm() > 1e-6 * c.timelapse.up.norm()))
-    Bad("output.timelapse.up", "the up direction is parallel to the view direction", "",
-        "a direction not parallel to 'view'");
+  CheckLook(c.timelapse.view, c.timelapse.up, "output.timelapse");
+  const auto& m = c.modes;
+  if (m.count < 0 || m.count > PicturesConfig::Modes::kMaxCount)
+    Bad("output.modes.count", "out of range", std::to_string(m.count),
+        "an integer from 0 to " + std::to_string(PicturesConfig::Modes::kMaxCount));
+  const int rows = (m.count + PicturesConfig::Modes::kColumns - 1) / PicturesConfig::Modes::kColumns;
+  if (rows * m.height > PicturesConfig::kMaxCompositeWidth)
+    Bad("output.modes.count", "the composite picture would be too tall", std::to_string(m.count),
+        "rows of " + std::to_string(PicturesConfig::Modes::kColumns) + " x height <= " +
+            std::to_string(PicturesConfig::kMaxCompositeWidth) + " px");
+  if (!(m.amplification > 0 && m.amplification <= 1))
+    Bad("output.modes.amplification", "out of range", Format("%g", m.amplification), "a fraction > 0 and <= 1");
+  CheckLook(m.view, m.up, "output.modes");
 }
 
 /// Every scheme's instants, one shared camera (the same scale throughout), then the composites.
@@ -479,31 +495,30 @@ void Timelapse(const PicturesConfig& c, const Drawing& d, const model::Spacecraf
                const std::vector<SchemeMotion>& motions, r::Renderer& renderer, std::vector<NamedFile>& files) {
   const auto& tl = c.timelapse;
   if (tl.times.empty()) return;
-  std::vector<std::vector<r::Scene>> scenes(motions.size());
-  for (std::size_t m = 0; m < motions.size(); ++m)
+  std::vector<r::Scene> scenes;  // scheme m, instant k: scenes[m * times + k]
+  for (const auto& m : motions)
     for (double t : tl.times)
-      scenes[m].push_back(TimelapseScene(d, Place(d, sc, Sample(motions[m], t, "output.timelapse.times"), tl.amplification),
-                                         tl, motions[m].scheme, t));
-  std::vector<Vec3> points;
-  for (const auto& s : scenes) {
-    const auto p = PolylinePoints(s);
-    points.insert(points.end(), p.begin(), p.end());
-  }
-  const r::Camera camera = FitOrthographic(points, tl.view, tl.up, tl.width, tl.height, LabelBand(tl.height));
+      scenes.push_back(ShapeScene(d, Place(d, sc, Sample(m, t, "output.timelapse.times"), tl.amplification),
+                                  tl.amplification, tl.width, tl.height,
+                                  m.scheme + ":  deformation × " + Format("%g", tl.amplification),
+                                  "t = " + Format("%.3f", t) + " s"));
+  const r::Camera camera =
+      FitOrthographic(PolylinePoints(scenes), tl.view, tl.up, tl.width, tl.height, LabelBand(tl.height));
   std::set<std::string> names;
   for (std::size_t m = 0; m < motions.size(); ++m) {
     const std::string stem = "timelapse-" + FileStem(motions[m].scheme);
     std::vector<r::Image> images;
     for (std::size_t k = 0; k < tl.times.size(); ++k) {
-      scenes[m][k].camera = camera;
-      images.push_back(renderer.Render(scenes[m][k]));
+      r::Scene& scene = scenes[m * tl.times.size() + k];
+      scene.camera = camera;
+      images.push_back(renderer.Render(scene));
       const std::string name = stem + "-t" + Format("%.3f", tl.times[k]) + ".png";
       if (!names.insert(name).second)
         Bad("output.timelapse.times", "two instants give the same picture name", name,
             "times differing in the first 3 decimals");
       files.emplace_back(name, r::EncodePng(images.back()));
     }
-    files.emplace_back(stem + ".png", r::EncodePng(SideBySide(images)));
+    files.emplace_back(stem + ".png", r::EncodePng(Grid(images, images.size())));
   }
 }
 
@@ -514,8 +529,10 @@ void Frames(const PicturesConfig& c, const Drawing& d, const model::Spacecraft& 
   std::vector<r::Scene> scenes;
   for (const auto& m : motions)
     for (double t : fr.times)
-      scenes.push_back(FrameScene(d, Place(d, sc, Sample(m, t, "output.frames.times"), fr.amplification), fr, m.scheme, t));
-  const r::Camera camera = FitFrames(scenes, c.timelapse);
+      scenes.push_back(FrameScene(d, Place(d, sc, Sample(m, t, "output.frames.times"), fr.amplification),
+                                  fr.amplification, fr.width, fr.height, m.scheme + ",  t = " + Format("%.3f", t) + " s",
+                                  "deformation × " + Format("%g", fr.amplification) + "   (dashed: rigid reference)"));
+  const r::Camera camera = FitFrames(scenes, c.timelapse.view, c.timelapse.up);
   std::size_t i = 0;
   for (const auto& m : motions)
     for (std::size_t k = 0; k < fr.times.size(); ++k, ++i) {
@@ -567,6 +584,70 @@ std::vector<NamedFile> MakePictures(const PicturesConfig& config, const model::S
       files.emplace_back("plot-force-distribution.png", r::EncodePng(renderer.Render(*scene)));
   }
   if (config.paraview) Paraview(drawing, motions, config.paraview_step, files);
+  return files;
+}
+
+double DrawingSpan(const model::Spacecraft& spacecraft) { return MakeDrawing(spacecraft).span; }
+
+Vec ScaleModeShape(const model::Spacecraft& spacecraft, const Vec& shape, double size) {
+  double largest = 0;
+  for (int i = 0; i < spacecraft.mesh().num_nodes(); ++i)
+    largest = std::max(largest, shape.segment<3>(6 * static_cast<Eigen::Index>(i)).norm());
+  return largest > 0 ? Vec(shape * (size / largest)) : shape;
+}
+
+std::vector<NamedFile> MakeModePictures(const PicturesConfig& config, const model::Spacecraft& spacecraft,
+                                        const std::vector<Vec>& shapes, const std::vector<double>& frequencies_hz) {
+  CheckConfig(config);
+  const auto& mc = config.modes;
+  if (shapes.size() != frequencies_hz.size())
+    Bad("modes.frequencies_hz", "one frequency per shape needed", std::to_string(frequencies_hz.size()),
+        std::to_string(shapes.size()));
+  for (std::size_t k = 0; k < shapes.size(); ++k) {
+    if (shapes[k].size() != spacecraft.num_full())
+      Bad("modes.shapes[" + std::to_string(k) + "]", "one value per full DOF needed", std::to_string(shapes[k].size()),
+          std::to_string(spacecraft.num_full()));
+    if (!shapes[k].allFinite() || !std::isfinite(frequencies_hz[k]))
+      Bad("modes.shapes[" + std::to_string(k) + "]", "non-finite mode");
+  }
+  std::vector<std::size_t> drawn;  // the first `count` flexible modes
+  for (std::size_t k = 0; k < shapes.size() && drawn.size() < std::size_t(mc.count); ++k)
+    if (std::abs(frequencies_hz[k]) >= kRigidModeHz) drawn.push_back(k);
+  if (drawn.empty()) return {};
+
+  const Drawing d = MakeDrawing(spacecraft);
+  const double size = mc.amplification * d.span;
+  const std::string legend = "largest translation " + Format("%g", mc.amplification) + " × size";
+  std::vector<Placed> placed;
+  std::vector<std::string> titles;
+  for (std::size_t k : drawn) {
+    placed.push_back(Place(d, spacecraft, {Mat3::Identity(), Vec3::Zero(), ScaleModeShape(spacecraft, shapes[k], size)}, 1));
+    titles.push_back("mode " + std::to_string(k + 1) + ":  " + Format("%.4g", frequencies_hz[k]) + " Hz");
+  }
+  std::vector<r::Scene> scenes;
+  for (std::size_t i = 0; i < drawn.size(); ++i)
+    scenes.push_back(ShapeScene(d, placed[i], 1, mc.width, mc.height, titles[i], legend));
+  const r::Camera camera = FitOrthographic(PolylinePoints(scenes), mc.view, mc.up, mc.width, mc.height, LabelBand(mc.height));
+  std::vector<NamedFile> files;
+  std::vector<r::Image> images;
+  r::Renderer renderer;
+  for (std::size_t i = 0; i < drawn.size(); ++i) {
+    scenes[i].camera = camera;
+    images.push_back(renderer.Render(scenes[i]));
+    files.emplace_back("mode-" + std::to_string(drawn[i] + 1) + ".png", r::EncodePng(images.back()));
+  }
+  files.emplace_back("modes.png", r::EncodePng(Grid(images, PicturesConfig::Modes::kColumns)));
+  if (mc.frames) {
+    const auto& fr = config.frames;
+    std::vector<r::Scene> frames;
+    for (std::size_t i = 0; i < drawn.size(); ++i)
+      frames.push_back(FrameScene(d, placed[i], 1, fr.width, fr.height, titles[i], legend + "   (dashed: undeformed)"));
+    const r::Camera perspective = FitFrames(frames, mc.view, mc.up);
+    for (std::size_t i = 0; i < drawn.size(); ++i) {
+      frames[i].camera = perspective;
+      files.emplace_back("mode-" + std::to_string(drawn[i] + 1) + "-3d.png", r::EncodePng(renderer.Render(frames[i])));
+    }
+  }
   return files;
 }
 

@@ -100,16 +100,21 @@ int PictureSize(const YamlReader& r, const char* key, int def) {
   return v;
 }
 
+// A view direction and an up direction not parallel to it (`view`, `up` of a map).
+void PictureLook(const YamlReader& r, Vec3& view, Vec3& up) {
+  if (r.Has("view")) view = PictureDirection(r["view"]);
+  if (r.Has("up")) up = PictureDirection(r["up"]);
+  if (view.cross(up).norm() < 1e-6)
+    (r.Has("up") ? r["up"] : r).Fail("the up direction is parallel to the view direction", "",
+                                     "a direction not parallel to 'view'");
+}
+
 PicturesConfig::Timelapse LoadTimelapse(const YamlReader& r) {
   r.ExpectMap({"times", "amplification", "view", "up", "width", "height"});
   PicturesConfig::Timelapse t;
   if (r.Has("times")) t.times = PictureTimes(r["times"]);
   if (r.Has("amplification")) t.amplification = r["amplification"].Positive(true);
-  if (r.Has("view")) t.view = PictureDirection(r["view"]);
-  if (r.Has("up")) t.up = PictureDirection(r["up"]);
-  if (t.view.cross(t.up).norm() < 1e-6)
-    (r.Has("up") ? r["up"] : r).Fail("the up direction is parallel to the view direction", "",
-                                     "a direction not parallel to 'view'");
+  PictureLook(r, t.view, t.up);
   t.width = PictureSize(r, "width", t.width);
   t.height = PictureSize(r, "height", t.height);
   if (t.times.size() * std::size_t(t.width) > std::size_t(PicturesConfig::kMaxCompositeWidth))
@@ -129,14 +134,43 @@ PicturesConfig::Frames LoadFrames(const YamlReader& r) {
   return f;
 }
 
+// output.modes: the modal job's mode-shape pictures.
+PicturesConfig::Modes LoadModePictures(const YamlReader& r) {
+  r.ExpectMap({"count", "amplification", "view", "up", "width", "height", "frames"});
+  using Modes = PicturesConfig::Modes;
+  Modes m;
+  m.count = r.Get("count", m.count);
+  if (m.count < 0 || m.count > Modes::kMaxCount)
+    r["count"].Fail("out of range", std::to_string(m.count),
+                    "an integer from 0 (no mode pictures) to " + std::to_string(Modes::kMaxCount));
+  if (r.Has("amplification")) {
+    m.amplification = r["amplification"].Positive();
+    if (m.amplification > 1)
+      r["amplification"].Fail("out of range", r["amplification"].node().Scalar(),
+                              "a fraction of the structure's size, > 0 and <= 1");
+  }
+  PictureLook(r, m.view, m.up);
+  m.width = PictureSize(r, "width", m.width);
+  m.height = PictureSize(r, "height", m.height);
+  m.frames = r.Get("frames", m.frames);
+  const int rows = (m.count + Modes::kColumns - 1) / Modes::kColumns;
+  if (rows * m.height > PicturesConfig::kMaxCompositeWidth)  // only with a count given (12: 3 rows fit)
+    r["count"].Fail("the composite picture would be too tall",
+                    std::to_string(rows) + " rows x " + std::to_string(m.height) + " px",
+                    "rows of " + std::to_string(Modes::kColumns) + " modes x height <= " +
+                        std::to_string(PicturesConfig::kMaxCompositeWidth) + " px");
+  return m;
+}
+
 PicturesConfig LoadPictures(const YamlReader& r) {
-  r.ExpectMap({"plots", "paraview", "paraview_step", "timelapse", "frames"});
+  r.ExpectMap({"plots", "paraview", "paraview_step", "timelapse", "frames", "modes"});
   PicturesConfig c;
   c.plots = r.Get("plots", c.plots);
   c.paraview = r.Get("paraview", c.paraview);
   if (r.Has("paraview_step")) c.paraview_step = r["paraview_step"].Positive(true);
   if (r.Has("timelapse")) c.timelapse = LoadTimelapse(r["timelapse"]);
   if (r.Has("frames")) c.frames = LoadFrames(r["frames"]);
+  if (r.Has("modes")) c.modes = LoadModePictures(r["modes"]);
   return c;
 }
 

@@ -1,7 +1,7 @@
 # Runs scole-sim on a valid scenario with -o and checks the results files:
 #   exit code 0; a report on stdout; DIR/summary.json and DIR/modes.csv and nothing else (no
-#   temporary files); with Python, summary.json parses and has the documented keys
-#   (check_summary.py).
+#   temporary files) but, with an output: section, the mode pictures (modes.png, mode-*.png,
+#   PNG files); with Python, summary.json parses and has the documented keys (check_summary.py).
 # Usage: cmake -DSIM=<scole-sim> -DCONFIG=<scenario.yaml> -DWORK=<scratch dir>
 #              -DENVIRONMENT=space|laboratory [-DPYTHON=<python3> -DCHECKER=check_summary.py]
 #              -P check_smoke.cmake
@@ -41,6 +41,7 @@ else()
   set(report_regex "Natural frequencies")
   set(expected_files "modes.csv;summary.json")
   set(table modes.csv)
+  file(READ "${CONFIG}" config_text)
 endif()
 if(NOT out MATCHES "${report_regex}")
   message(FATAL_ERROR "${CONFIG}: no report on stdout\n--- stdout:\n${out}")
@@ -73,6 +74,25 @@ if(KIND STREQUAL "simulation" AND config_text MATCHES "\noutput:")
   foreach(f ${pictures})
     file(READ "${out_dir}/${f}" magic LIMIT 4 HEX)
     if(f MATCHES "[.]png$" AND NOT magic STREQUAL "89504e47")
+      message(FATAL_ERROR "${CONFIG}: ${f} is not a PNG file")
+    endif()
+    list(REMOVE_ITEM written ${f})
+  endforeach()
+endif()
+if(NOT KIND STREQUAL "simulation" AND config_text MATCHES "\noutput:")
+  # the mode-shape pictures: mode-<k>.png (mode-<k>-3d.png with frames) and the composite
+  # modes.png, which must be there (tests/sim checks their content)
+  if(NOT EXISTS "${out_dir}/modes.png")
+    message(FATAL_ERROR "${CONFIG}: an output: section, but no modes.png")
+  endif()
+  file(GLOB pictures RELATIVE "${out_dir}" "${out_dir}/mode-*.png" "${out_dir}/modes.png")
+  list(LENGTH pictures n_pictures)
+  if(n_pictures LESS 2)
+    message(FATAL_ERROR "${CONFIG}: modes.png but no mode-<k>.png")
+  endif()
+  foreach(f ${pictures})
+    file(READ "${out_dir}/${f}" magic LIMIT 4 HEX)
+    if(NOT magic STREQUAL "89504e47")
       message(FATAL_ERROR "${CONFIG}: ${f} is not a PNG file")
     endif()
     list(REMOVE_ITEM written ${f})

@@ -1,7 +1,8 @@
 // sim::MakePictures (pictures.hpp): the time-lapse's rigid and deformed drawings (pixels), its
 // orientation on the image, the composite, repeatability, the ParaView series, the options'
 // errors, the scenario's output: section, and a full set of SCOLE pictures (kept with
-// SCOLE_TEST_KEEP=1 to look at them).
+// SCOLE_TEST_KEEP=1 to look at them). sim::MakeModePictures: the mode shapes' scale, side,
+// composite, repeatability and errors, and SCOLE's free-free modes from the modal job.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,6 +19,7 @@
 #include "scole/io/model_file.hpp"
 #include "scole/model/modes.hpp"
 #include "scole/render/image.hpp"
+#include "scole/sim/modal_job.hpp"
 #include "scole/sim/pictures.hpp"
 #include "scole/sim/scenario.hpp"
 
@@ -543,5 +545,260 @@ TEST_F(sim_ScolePictures, EveryKindOfPicture) {
   }
 }
 
+// --- mode shapes (MakeModePictures) ---------------------------------------------------------------
+
+TEST(sim_ModePictures, DrawingSpanIsTheBoundingBoxDiagonal) {
+  // The mast's nodes span x0 = 0, y0 0..1, z0 -3..-0.2; the body (20 kg, I = diag(4, 6, 8) at
+  // O) is drawn as its equivalent box, sides a_k^2 = 6 (I_1 + I_2 + I_3 - 2 I_k) / m = 3, 1.8,
+  // 0.6 m^2 around O. The union: x0 +-sqrt(3)/2, y0 -sqrt(1.8)/2..1, z0 -3..sqrt(0.6)/2.
+  const double dx = std::sqrt(3.0), dy = 1 + std::sqrt(1.8) / 2, dz = 3 + std::sqrt(0.6) / 2;
+  // 1e-12: the box's corners come from an eigen-decomposition of a diagonal matrix (exact up to
+  // a few roundings of numbers of order 1).
+  EXPECT_NEAR(DrawingSpan(MastCraft()), std::sqrt(dx * dx + dy * dy + dz * dz), 1e-12);
+}
+
+TEST(sim_ModePictures, ScalingMakesTheLargestNodalTranslationTheRequestedSize) {
+  const model::Spacecraft& sc = MastCraft();
+  Vec shape = BendingY(sc);
+  for (int i = 0; i < sc.mesh().num_nodes(); ++i) shape[6 * i + 3] = 5.0 * i;  // rotations: not translations
+  shape.tail(6) << 0.1, 0.2, 0.3, 7, 8, 9;                                     // the body's DOFs: neither
+  const Vec scaled = ScaleModeShape(sc, shape, 0.3);
+  double largest = 0;
+  for (int i = 0; i < sc.mesh().num_nodes(); ++i) largest = std::max(largest, scaled.segment<3>(6 * i).norm());
+  // BendingY's largest translation is 1 (the tip and the arm): the factor is 0.3, exact up to
+  // one rounding of each product (relative 1e-16; 1e-14 leaves room).
+  EXPECT_NEAR(largest, 0.3, 1e-14);
+  EXPECT_TRUE(scaled.isApprox(0.3 * shape, 1e-14));  // every DOF with the same factor
+  const Vec none = Vec::Zero(sc.num_full());
+  EXPECT_EQ(ScaleModeShape(sc, none, 0.3), none);  // nothing to scale: unchanged, not NaN
+}
+
+/// Mast's free-free modes (6 rigid, then flexible) as full-DOF nodal displacements.
+struct MastModes {
+  std::vector<Vec> shapes;
+  std::vector<double> hz;
+};
+const MastModes& MastModeShapes() {
+  static const MastModes m = [] {
+    const model::Spacecraft& sc = MastCraft();
+    const model::Modes modes = model::ComputeModes(sc, sc.K_elastic(), 10);
+    MastModes out;
+    for (int k = 0; k < modes.shapes.cols(); ++k) {
+      out.shapes.push_back(sc.T() * modes.shapes.col(k));
+      out.hz.push_back(modes.frequencies_hz[k]);
+    }
+    return out;
+  }();
+  return m;
+}
+
+/// Small mode pictures (240 x 320) keep the tests fast.
+PicturesConfig SmallModes(int count) {
+  PicturesConfig c;
+  c.modes.count = count;
+  c.modes.width = 240;
+  c.modes.height = 320;
+  return c;
+}
+
+TEST(sim_ModePictures, RigidModesAreSkippedAndFlexibleOnesNumberedAsInModesCsv) {
+  const MastModes& m = MastModeShapes();
+  for (int k = 0; k < 6; ++k) EXPECT_LT(std::abs(m.hz[k]), kRigidModeHz) << k;  // free-free: six rigid
+  EXPECT_GT(m.hz[6], 100 * kRigidModeHz);  // the first bending mode, near 1 Hz (EI 80 N m^2 over 3 m)
+  const auto files = MakeModePictures(SmallModes(3), MastCraft(), m.shapes, m.hz);
+  std::vector<std::string> names;
+  for (const auto& f : files) names.push_back(f.first);
+  EXPECT_EQ(names, (std::vector<std::string>{"mode-7.png", "mode-8.png", "mode-9.png", "modes.png"}));
+  EXPECT_TRUE(MakeModePictures(SmallModes(0), MastCraft(), m.shapes, m.hz).empty());
+}
+
+/// Keeps its pictures with SCOLE_TEST_KEEP=1.
+using sim_ModeSide = render::test::ScratchDir;
+
+TEST_F(sim_ModeSide, BendingModeIsDrawnOnTheSideItMovesTo) {
+  // Of the flexible modes, the one moving most along y0: seen along +x0 with -z0 up, +y0 points
+  // to the right on the picture (as in DeformationAppearsOnTheSideItPointsTo). Its sign is
+  // arbitrary: the expected side is the side its largest y0 translation points to.
+  const MastModes& m = MastModeShapes();
+  const model::Spacecraft& sc = MastCraft();
+  int bend = -1;
+  double best = 0, side = 0;
+  for (int k = 6; k < static_cast<int>(m.shapes.size()); ++k) {
+    double y = 0, all = 0, uy = 0;
+    for (int i = 0; i < sc.mesh().num_nodes(); ++i) {
+      y += std::pow(m.shapes[k][6 * i + 1], 2);
+      all += m.shapes[k].segment<3>(6 * i).squaredNorm();
+      if (std::abs(m.shapes[k][6 * i + 1]) > std::abs(uy)) uy = m.shapes[k][6 * i + 1];
+    }
+    if (y / all > best) best = y / all, bend = k, side = uy > 0 ? 1 : -1;
+  }
+  ASSERT_GE(bend, 0);
+  // Mostly y0 motion (0.69 here): the mast's bending in y0 turns its tip about x0, so the arm
+  // (along y0 on it) swings in z0 and carries the rest. Not torsion or x0 bending (~0).
+  ASSERT_GT(best, 0.5);
+  for (double sign : {1.0, -1.0}) {  // the mode with either sign: the drawing follows it
+    std::vector<Vec> one{sign * m.shapes[bend]};
+    const auto files = MakeModePictures(SmallModes(1), sc, one, {m.hz[bend]});
+    Write(sign > 0 ? "mode-plus.png" : "mode-minus.png", File(files, "mode-1.png"));
+    const Image im = Picture(files, "mode-1.png");
+    // How far each drawing reaches towards the side: side * x, largest over its pixels in the
+    // upper half of the picture (below the label band): the mast's outer part and the arm, as
+    // the mast hangs along -z0, drawn up. The body's outline (lower half; the undeformed one is
+    // grey too) is left out: in this free-free mode the body turns the other way.
+    auto reach = [&](auto pred) {
+      double r = -1e9;
+      for (int y = im.height / 10; y < im.height * 55 / 100; ++y)
+        for (int x = 0; x < im.width; ++x)
+          if (pred(im, x, y)) r = std::max(r, sign * side * x);
+      return r;
+    };
+    ASSERT_GT(Find(im, IsRed).count, 100);
+    ASSERT_GT(Find(im, IsGrey).count, 100);
+    // The largest translation is 0.15 of the 4.2 m span, 0.62 m, some 40 px at ~70 px/m: the
+    // deformed mast tip and arm reach about that far beyond the undeformed ones (centroids would
+    // move less: the body turns the other way, and the mast's root with it). 15 px: well clear of the lines' width and anti-aliasing (3 px).
+    EXPECT_GT(reach(IsRed) - reach(IsGrey), 15) << "sign " << sign;
+  }
+}
+
+TEST(sim_ModePictures, CompositeIsAGridOfFourPerRow) {
+  const MastModes& m = MastModeShapes();
+  const auto files = MakeModePictures(SmallModes(12), MastCraft(), m.shapes, m.hz);
+  // 10 modes computed, 6 rigid: modes 7 to 10 drawn, one full row; then the mast again with 5
+  // flexible modes (7 to 10 and 7 repeated as an 11th), a second row with 3 white cells.
+  const Image four = Picture(files, "modes.png");
+  EXPECT_EQ(four.width, 4 * 240);
+  EXPECT_EQ(four.height, 320);
+  std::vector<Vec> shapes = m.shapes;
+  std::vector<double> hz = m.hz;
+  shapes.push_back(m.shapes[6]);
+  hz.push_back(m.hz[6]);
+  const auto more = MakeModePictures(SmallModes(12), MastCraft(), shapes, hz);
+  const Image grid = Picture(more, "modes.png");
+  ASSERT_EQ(grid.width, 4 * 240);
+  ASSERT_EQ(grid.height, 2 * 320);
+  int k = 0;
+  for (const char* name : {"mode-7.png", "mode-8.png", "mode-9.png", "mode-10.png", "mode-11.png"}) {
+    const Image one = Picture(more, name);
+    bool same = true;
+    for (int y = 0; y < one.height; ++y)
+      for (int x = 0; x < one.width; ++x) same = same && one.pixel(x, y) == grid.pixel(240 * (k % 4) + x, 320 * (k / 4) + y);
+    EXPECT_TRUE(same) << name;
+    ++k;
+  }
+  bool white = true;  // the empty cells of the second row
+  for (int y = 320; y < 640; ++y)
+    for (int x = 240; x < 960; ++x) white = white && grid.pixel(x, y) == (render::test::Rgba{255, 255, 255, 255});
+  EXPECT_TRUE(white);
+}
+
+TEST(sim_ModePictures, SameInputSameBytes) {
+  PicturesConfig c = SmallModes(2);
+  c.modes.frames = true;
+  c.frames.width = 320;
+  c.frames.height = 240;
+  const MastModes& m = MastModeShapes();
+  const auto first = MakeModePictures(c, MastCraft(), m.shapes, m.hz);
+  const auto second = MakeModePictures(c, MastCraft(), m.shapes, m.hz);
+  ASSERT_EQ(first.size(), 5u);  // mode-7, mode-8, modes, mode-7-3d, mode-8-3d
+  ASSERT_EQ(first.size(), second.size());
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    EXPECT_EQ(first[i].first, second[i].first);
+    EXPECT_TRUE(first[i].second == second[i].second) << first[i].first;
+  }
+  const Image frame = Picture(first, "mode-8-3d.png");
+  EXPECT_EQ(frame.width, 320);
+  EXPECT_EQ(frame.height, 240);
+}
+
+TEST(sim_ModePictures, BadOptionsAndInputsAreInputErrors) {
+  const MastModes& m = MastModeShapes();
+  auto expect = [&](const PicturesConfig& c, const std::vector<Vec>& shapes, const std::vector<double>& hz,
+                    const std::string& key) {
+    try {
+      MakeModePictures(c, MastCraft(), shapes, hz);
+      ADD_FAILURE() << "no error for " << key;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), key) << e.what();
+    }
+  };
+  PicturesConfig c = SmallModes(-1);
+  expect(c, m.shapes, m.hz, "output.modes.count");
+  c = SmallModes(2);
+  c.modes.amplification = 0;
+  expect(c, m.shapes, m.hz, "output.modes.amplification");
+  c.modes.amplification = 1.5;
+  expect(c, m.shapes, m.hz, "output.modes.amplification");
+  c = SmallModes(2);
+  c.modes.up = Vec3(-3, 0, 0);
+  expect(c, m.shapes, m.hz, "output.modes.up");
+  c = SmallModes(2);
+  c.modes.height = 4;
+  expect(c, m.shapes, m.hz, "output.modes.height");
+  expect(SmallModes(2), m.shapes, {1.0}, "modes.frequencies_hz");
+  std::vector<Vec> short_shapes = m.shapes;
+  short_shapes[7].resize(3);
+  expect(SmallModes(2), short_shapes, m.hz, "modes.shapes[7]");
+}
+
+TEST_F(sim_OutputSection, ModesKeys) {
+  const PicturesConfig::Modes def = Load("output: {}\n").pictures->modes;
+  EXPECT_EQ(def.count, 12);
+  EXPECT_EQ(def.amplification, 0.15);
+  EXPECT_EQ(def.view, Vec3::UnitX());
+  EXPECT_EQ(def.up, -Vec3::UnitZ());
+  EXPECT_FALSE(def.frames);
+  const PicturesConfig::Modes m =
+      Load("output:\n  modes: {count: 4, amplification: 0.2, view: -y, up: z, width: 300, height: 200, frames: true}\n")
+          .pictures->modes;
+  EXPECT_EQ(m.count, 4);
+  EXPECT_EQ(m.amplification, 0.2);
+  EXPECT_EQ(m.view, Vec3(0, -1, 0));
+  EXPECT_EQ(m.up, Vec3(0, 0, 1));
+  EXPECT_EQ(m.width, 300);
+  EXPECT_EQ(m.height, 200);
+  EXPECT_TRUE(m.frames);
+  const std::map<std::string, std::string> cases{
+      {"output:\n  modes: {count: 101}\n", "output.modes.count"},
+      {"output:\n  modes: {count: -1}\n", "output.modes.count"},
+      {"output:\n  modes: {count: 2.5}\n", "output.modes.count"},
+      {"output:\n  modes: {count: 40, height: 4096}\n", "output.modes.count"},  // 10 rows: too tall
+      {"output:\n  modes: {amplification: 0}\n", "output.modes.amplification"},
+      {"output:\n  modes: {amplification: 2}\n", "output.modes.amplification"},
+      {"output:\n  modes: {view: z, up: -z}\n", "output.modes.up"},
+      {"output:\n  modes: {width: 10}\n", "output.modes.width"},
+      {"output:\n  modes: {frames: 1}\n", "output.modes.frames"},
+      {"output:\n  modes: {colour: red}\n", "output.modes.colour"},
+  };
+  for (const auto& [text, key] : cases) {
+    try {
+      Load(text);
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), key) << e.what();
+      EXPECT_GE(e.where().line, 3) << e.what();  // the output: section starts on line 3
+    }
+  }
+}
+
+/// The modal job on scole-space.yaml (its output: section: ten modes): the pictures of Table 4's
+/// ten flexible modes, 7 to 16. SCOLE_TEST_KEEP=1 keeps them (and the 3-D ones) to look at.
+using sim_ScoleModePictures = render::test::ScratchDir;
+
+TEST_F(sim_ScoleModePictures, ModalJobDrawsTheTenFlexibleModes) {
+  Scenario s = LoadScenario(render::test::SourcePath("data/configs/scole-space.yaml"));
+  ASSERT_TRUE(s.pictures);
+  EXPECT_EQ(s.pictures->modes.count, 10);
+  s.pictures->modes.frames = true;
+  const ModalJobResult r = RunModalJob(s);
+  for (const auto& [name, bytes] : r.files) Write(name, bytes);
+  ASSERT_EQ(r.files.size(), 10u + 1 + 10);
+  EXPECT_EQ(r.files.front().first, "mode-7.png");
+  EXPECT_EQ(r.files[9].first, "mode-16.png");
+  const Image all = Picture(r.files, "modes.png");
+  EXPECT_EQ(all.width, 4 * 480);
+  EXPECT_EQ(all.height, 3 * 640);
+  EXPECT_EQ(Picture(r.files, "mode-16-3d.png").width, 1024);
+}
 }  // namespace
 }  // namespace scole::sim

@@ -3,6 +3,8 @@
 /// The structural job of a scenario: mass properties, the static equilibrium under gravity
 /// (laboratory) and the natural modes, with the paper's values beside them.
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "scole/io/json.hpp"
 #include "scole/sim/scenario.hpp"
@@ -13,6 +15,8 @@ struct ModalJobResult {
   io::Json summary;       ///< summary.json (keys in docs/results.md)
   std::string modes_csv;  ///< modes.csv
   std::string report;     ///< the console tables
+  /// With an `output:` section: the mode-shape pictures (MakeModePictures), name -> PNG bytes.
+  std::vector<std::pair<std::string, std::string>> files;
 };
 
 /// Runs the job. Throws InputError (model problems) or NumericalError.

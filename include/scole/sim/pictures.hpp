@@ -2,7 +2,7 @@
 /// @file pictures.hpp
 /// The pictures of a simulation run (issue 6): time-lapse deformation images (the paper's
 /// Figs. 5 and 8a), 3-D frames, plots of the histories (Figs. 4, 6, 7, 8b, eigenvalue tracks)
-/// and a ParaView series. Built from plain run data: the dynamics never sees the renderer and
+/// and a ParaView series; and the pictures of the modal job's mode shapes (Table 4). Built from plain run data: the dynamics never sees the renderer and
 /// the renderer never sees the dynamics; this file is where the two meet.
 #include <optional>
 #include <string>
@@ -72,6 +72,19 @@ struct PicturesConfig {
   } frames;
   bool paraview = false;                ///< DIR/motion-<scheme>.pvd + .vtp files
   double paraview_step = 0.1;           ///< [s] between the series' steps (0: every output time)
+  /// The mode-shape pictures of the modal job (MakeModePictures); a simulation run ignores them.
+  struct Modes {
+    /// Most modes drawn; composite grid columns.
+    static constexpr int kMaxCount = 100, kColumns = 4;
+    int count = 12;                     ///< the first `count` flexible modes; 0: none
+    /// Largest nodal translation of each drawn shape, as a fraction of the structure's size
+    /// (the diagonal of its undeformed bounding box): mode shapes have arbitrary scale.
+    double amplification = 0.15;
+    Vec3 view = Vec3::UnitX();          ///< as Timelapse::view
+    Vec3 up = -Vec3::UnitZ();           ///< as Timelapse::up
+    int width = 480, height = 640;      ///< one mode [px]
+    bool frames = false;                ///< also a perspective mode-<k>-3d.png (Frames' size)
+  } modes;
 };
 
 /// A file of the run's results: name in the output directory, content (text or PNG bytes).
@@ -82,5 +95,31 @@ using NamedFile = std::pair<std::string, std::string>;
 /// and its .vtp files. Throws InputError for bad options (a time outside the run, a bad size).
 std::vector<NamedFile> MakePictures(const PicturesConfig& config, const model::Spacecraft& spacecraft,
                                     const std::vector<SchemeMotion>& motions, const PlotData& data);
+
+/// Modes whose |frequency| is below this are rigid-body modes [Hz] (numerically ~1e-6 Hz for
+/// free-free SCOLE; the laboratory's slowest pendulum mode, 0.027 Hz, is well above).
+inline constexpr double kRigidModeHz = 1e-3;
+
+/// The size the pictures measure deformation against: the diagonal of the undeformed bounding
+/// box of the mesh nodes and the drawn reference body (its visual meshes or equivalent box)
+/// [length].
+double DrawingSpan(const model::Spacecraft& spacecraft);
+
+/// `shape` (size num_full, 6 per mesh node then the body's 6) scaled so that its largest nodal
+/// translation (the norm of a mesh node's 3 translations) is `size` [length]; the body's DOFs
+/// and the rotations scale with it. A shape without translation is returned unchanged.
+Vec ScaleModeShape(const model::Spacecraft& spacecraft, const Vec& shape, double size);
+
+/// The mode-shape pictures (config.modes): for each of the first `count` flexible modes k
+/// (1-based index into `shapes`, as in modes.csv; modes below kRigidModeHz are skipped),
+/// mode-<k>.png: the undeformed structure dashed grey and the shape, scaled by ScaleModeShape
+/// to amplification x DrawingSpan, solid, orthographic along modes.view, the mode number and
+/// frequency printed; modes.png: all of them in a grid of up to Modes::kColumns per row (one
+/// camera, one scale); with modes.frames, mode-<k>-3d.png drawn as a 3-D frame.
+/// `shapes[k]`: mode k's full-DOF nodal displacement (Spacecraft::T() times the hybrid shape),
+/// size num_full; `frequencies_hz[k]` its frequency [Hz]. Throws InputError for bad options or
+/// inputs of the wrong size.
+std::vector<NamedFile> MakeModePictures(const PicturesConfig& config, const model::Spacecraft& spacecraft,
+                                        const std::vector<Vec>& shapes, const std::vector<double>& frequencies_hz);
 
 }  // namespace scole::sim
