@@ -390,6 +390,18 @@ class sim_OutputSection : public render::test::ScratchDir {
     const std::string model = render::test::SourcePath("data/models/scole.yaml");
     return LoadScenario(Write("s.yaml", "model: " + model + "\nenvironment: {type: space}\n" + output));
   }
+  /// Each output: text (starting on line 3) fails with an InputError naming the key and a line.
+  void ExpectErrors(const std::map<std::string, std::string>& text_to_key) {
+    for (const auto& [text, key] : text_to_key) {
+      try {
+        Load(text);
+        ADD_FAILURE() << "no error for " << text;
+      } catch (const InputError& e) {
+        EXPECT_EQ(e.key(), key) << e.what();
+        EXPECT_GE(e.where().line, 3) << e.what();
+      }
+    }
+  }
 };
 
 TEST_F(sim_OutputSection, Defaults) {
@@ -435,15 +447,7 @@ TEST_F(sim_OutputSection, BadValuesNameTheirKeyAndLine) {
       {"output:\n  plots: yes\n", "output.plots"},
       {"output:\n  gif: true\n", "output.gif"},
   };
-  for (const auto& [text, key] : cases) {
-    try {
-      Load(text);
-      ADD_FAILURE() << "no error for " << text;
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.key(), key) << e.what();
-      EXPECT_GE(e.where().line, 3) << e.what();
-    }
-  }
+  ExpectErrors(cases);
 }
 
 // --- SCOLE ---------------------------------------------------------------------------------------
@@ -770,15 +774,7 @@ TEST_F(sim_OutputSection, ModesKeys) {
       {"output:\n  modes: {frames: 1}\n", "output.modes.frames"},
       {"output:\n  modes: {colour: red}\n", "output.modes.colour"},
   };
-  for (const auto& [text, key] : cases) {
-    try {
-      Load(text);
-      ADD_FAILURE() << "no error for " << text;
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.key(), key) << e.what();
-      EXPECT_GE(e.where().line, 3) << e.what();  // the output: section starts on line 3
-    }
-  }
+  ExpectErrors(cases);
 }
 
 /// The modal job on scole-space.yaml (its output: section: ten modes): the pictures of Table 4's
