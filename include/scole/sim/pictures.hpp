@@ -96,8 +96,9 @@ using NamedFile = std::pair<std::string, std::string>;
 std::vector<NamedFile> MakePictures(const PicturesConfig& config, const model::Spacecraft& spacecraft,
                                     const std::vector<SchemeMotion>& motions, const PlotData& data);
 
-/// Modes whose |frequency| is below this are rigid-body modes [Hz] (numerically ~1e-6 Hz for
-/// free-free SCOLE; the laboratory's slowest pendulum mode, 0.027 Hz, is well above).
+/// Modes whose |frequency| is below this are rigid-body modes [Hz] (numerically below 1e-7 Hz
+/// for free-free SCOLE and the laboratory's yaw about the cable; the laboratory's slowest
+/// rocking mode, 0.027 Hz, is well above and is drawn).
 inline constexpr double kRigidModeHz = 1e-3;
 
 /// The size the pictures measure deformation against: the diagonal of the undeformed bounding
