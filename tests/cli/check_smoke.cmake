@@ -1,7 +1,7 @@
 # Runs scole-sim on a valid scenario with -o and checks the results files:
 #   exit code 0; a report on stdout; DIR/summary.json and DIR/modes.csv and nothing else (no
-#   temporary files); with Python, summary.json parses and has the documented keys
-#   (check_summary.py).
+#   temporary files) but, with an output: section, the mode pictures (modes.png, mode-*.png,
+#   PNG files); with Python, summary.json parses and has the documented keys (check_summary.py).
 # Usage: cmake -DSIM=<scole-sim> -DCONFIG=<scenario.yaml> -DWORK=<scratch dir>
 #              -DENVIRONMENT=space|laboratory [-DPYTHON=<python3> -DCHECKER=check_summary.py]
 #              -P check_smoke.cmake
@@ -41,6 +41,7 @@ else()
   set(report_regex "Natural frequencies")
   set(expected_files "modes.csv;summary.json")
   set(table modes.csv)
+  file(READ "${CONFIG}" config_text)
 endif()
 if(NOT out MATCHES "${report_regex}")
   message(FATAL_ERROR "${CONFIG}: no report on stdout\n--- stdout:\n${out}")
@@ -67,9 +68,19 @@ if(KIND STREQUAL "simulation" AND config_text MATCHES "\n  export_matrices_at:")
     list(REMOVE_ITEM written ${f})
   endforeach()
 endif()
-if(KIND STREQUAL "simulation" AND config_text MATCHES "\noutput:")
-  # the pictures of the output: section: PNG files and ParaView series (tests/sim checks them)
-  file(GLOB pictures RELATIVE "${out_dir}" "${out_dir}/*.png" "${out_dir}/*.pvd" "${out_dir}/*.vtp")
+if(config_text MATCHES "\noutput:")
+  # the pictures of the output: section (tests/sim checks their content). A simulation: PNG
+  # files and ParaView series. A modal run: the mode shapes, mode-<k>.png (mode-<k>-3d.png
+  # with frames) and the composite modes.png, which must be there.
+  if(KIND STREQUAL "simulation")
+    file(GLOB pictures RELATIVE "${out_dir}" "${out_dir}/*.png" "${out_dir}/*.pvd" "${out_dir}/*.vtp")
+  else()
+    file(GLOB pictures RELATIVE "${out_dir}" "${out_dir}/mode-*.png" "${out_dir}/modes.png")
+    list(LENGTH pictures n_pictures)
+    if(NOT EXISTS "${out_dir}/modes.png" OR n_pictures LESS 2)
+      message(FATAL_ERROR "${CONFIG}: an output: section, but not modes.png and mode-<k>.png: '${pictures}'")
+    endif()
+  endif()
   foreach(f ${pictures})
     file(READ "${out_dir}/${f}" magic LIMIT 4 HEX)
     if(f MATCHES "[.]png$" AND NOT magic STREQUAL "89504e47")
