@@ -22,3 +22,20 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)   # plsexit, plsabort:
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(Freetype REQUIRED)
 find_package(assimp 5.2 REQUIRED)
+# Threads (sweep worker pool).
+find_package(Threads REQUIRED)
+# OpenMPI (libopenmpi-dev, openmpi-bin): optional; with it `mpiexec -n N scole-sim sweep ...`
+# spreads a sweep's cases over the ranks. SCOLE_MPI=OFF builds without it.
+option(SCOLE_MPI "Build MPI support for sweeps if MPI is found" ON)
+set(SCOLE_HAVE_MPI OFF)
+if(SCOLE_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(SCOLE_HAVE_MPI ON)
+    message(STATUS "scole-sim: MPI ${MPI_CXX_VERSION} found: sweeps run across mpiexec ranks")
+  else()
+    message(STATUS "scole-sim: MPI not found: sweeps run on threads of one process only")
+  endif()
+else()
+  message(STATUS "scole-sim: SCOLE_MPI=OFF: sweeps run on threads of one process only")
+endif()

@@ -1,5 +1,5 @@
 # One library per module; lower modules never link higher ones:
-#   core <- math <- fe <- model <- io <- sim ; scole::scole is the umbrella.
+#   core <- math <- fe <- model <- io <- sim <- sweep ; scole::scole is the umbrella.
 #   render (scene, OSMesa renderer, plots, VTK series) depends on core only.
 configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in
                ${PROJECT_BINARY_DIR}/include/scole/version.hpp @ONLY)
@@ -29,10 +29,17 @@ scole_module(model SOURCES model/spacecraft.cpp model/statics.cpp model/modes.cp
 scole_module(dynamics SOURCES dynamics/inertia_integrals.cpp dynamics/flexible_body.cpp dynamics/nonlinear_free.cpp dynamics/nonlinear_lab.cpp dynamics/linearize.cpp dynamics/first_order.cpp
              DEPS scole::model scole::integrate)
 scole_module(maneuver SOURCES maneuver/profile.cpp DEPS scole::core)
-scole_module(io SOURCES io/yaml_reader.cpp io/model_file.cpp io/urdf_reader.cpp io/json.cpp
+scole_module(io SOURCES io/yaml_reader.cpp io/config_override.cpp io/model_file.cpp io/urdf_reader.cpp io/json.cpp
              DEPS scole::model PRIVATE_DEPS yaml-cpp::yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge)
-scole_module(sim SOURCES sim/scenario_file.cpp sim/modal_job.cpp sim/simulation_job.cpp
+scole_module(sim SOURCES sim/scenario_file.cpp sim/scenario_print.cpp sim/run_case.cpp sim/modal_job.cpp sim/simulation_job.cpp
              DEPS scole::io scole::dynamics scole::maneuver PRIVATE_DEPS yaml-cpp::yaml-cpp)
+# sweep: parameter sweeps over a scenario (threads; MPI ranks when built with MPI).
+scole_module(sweep SOURCES sweep/sweep_file.cpp sweep/sweep_runner.cpp sweep/communicator.cpp
+             DEPS scole::sim PRIVATE_DEPS yaml-cpp::yaml-cpp Threads::Threads)
+if(SCOLE_HAVE_MPI)
+  target_link_libraries(scole_sweep PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(scole_sweep PRIVATE SCOLE_HAVE_MPI)
+endif()
 scole_module(render SOURCES render/scene.cpp render/image.cpp render/renderer.cpp render/text.cpp
                             render/mesh_file.cpp render/plot.cpp render/vtk_series.cpp
              DEPS scole::core
@@ -41,5 +48,5 @@ scole_module(render SOURCES render/scene.cpp render/image.cpp render/renderer.cp
 
 add_library(scole_scole INTERFACE)
 add_library(scole::scole ALIAS scole_scole)
-target_link_libraries(scole_scole INTERFACE scole::sim scole::dynamics scole::integrate scole::maneuver
+target_link_libraries(scole_scole INTERFACE scole::sweep scole::sim scole::dynamics scole::integrate scole::maneuver
                       scole::render)

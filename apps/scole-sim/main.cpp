@@ -1,66 +1,95 @@
-// scole-sim: the command line. Only main catches: bad input -> exit 1, numerical failure -> 2.
+// scole-sim: the command line. Runs one scenario (sim::RunCase) or a sweep (scole::sweep); the
+// work is in the libraries, this file parses arguments, prints and picks the exit code.
+#include <algorithm>
 #include <cstdio>
-#include <cstring>
 #include <exception>
 #include <iostream>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "progress_bar.hpp"
 #include "scole/core/error.hpp"
 #include "scole/io/json.hpp"
-#include "scole/sim/modal_job.hpp"
+#include "scole/sim/run_case.hpp"
 #include "scole/sim/scenario.hpp"
-#include "scole/sim/simulation_job.hpp"
+#include "scole/sweep/communicator.hpp"
+#include "scole/sweep/sweep_runner.hpp"
 #include "scole/version.hpp"
+#include "stop_signal.hpp"
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: scole-sim CONFIG.yaml [-o DIR] [--quiet]
+constexpr const char* kUsage = R"(usage: scole-sim CONFIG.yaml [-o DIR] [--set KEY.PATH=VALUE ...] [--print-config] [--quiet]
+       scole-sim sweep SWEEP.yaml -o DIR [-j N] [--resume] [--quiet]
        scole-sim --help | --version
 
 Runs the scenario in CONFIG.yaml (docs/config.md): without a 'simulation' section, the mass
 properties, static equilibrium under gravity (laboratory) and natural modes beside the paper's
 values; with one, the maneuver and the equations of motion integrated with CVODE.
 
-  -o DIR      write DIR/summary.json and DIR/modes.csv or DIR/history.csv (whole, or not at all)
-  --quiet     print nothing but errors
-  --help      this text
-  --version   the program's version
+  -o DIR          write DIR/summary.json and DIR/modes.csv or DIR/history.csv (whole, or not
+                  at all); a failed run writes DIR/error.json instead
+  --set K=V       override one value of CONFIG before it is read (repeatable), e.g.
+                  --set maneuver.max_moment=20 --set simulation.solver.method=bdf
+  --print-config  print the resolved scenario (defaults filled in) as YAML and exit
+  --quiet, -q     print nothing but errors (and no progress bar)
+  --help, -h      this text
+  --version       the program's version
+
+sweep: runs every case of SWEEP.yaml (base scenario + parameters, docs/config.md) in
+DIR/case-NNNN/ and writes the table DIR/sweep.csv; failing cases are recorded, the sweep
+goes on. Under 'mpiexec -n N' the cases are spread over the ranks.
+  -j N            cases at a time on this machine (threads; default 1)
+  --resume        skip cases whose summary.json exists and whose config.yaml is unchanged
 
 exit codes: 0 ok, 1 bad input (file:line:column, key, value, what is allowed),
-            2 numerical failure (solver flag and last good time)
+            2 numerical failure (solver flag and last good time), 128+N stopped by signal N
 )";
 
-struct Args {
-  std::string config;
-  std::string out_dir;
-  bool quiet = false;
+int Usage(const std::string& problem) {
+  std::cerr << "scole-sim: " << problem << "\n" << kUsage;
+  return 1;
+}
+
+struct RunArgs {
+  std::string config, out_dir;
+  std::vector<std::string> sets;
+  bool print_config = false, quiet = false;
 };
 
-}  // namespace
+struct SweepArgs {
+  std::string file, out_dir;
+  int jobs = 1;
+  bool resume = false, quiet = false;
+};
 
-int main(int argc, char** argv) {
-  Args a;
-  std::vector<std::string> args(argv + 1, argv + argc);
+/// The value after option args[i]; advances i. Empty optional: missing.
+std::optional<std::string> Value(const std::vector<std::string>& args, std::size_t& i) {
+  if (i + 1 >= args.size()) return std::nullopt;
+  return args[++i];
+}
+
+std::optional<int> ParseRunArgs(const std::vector<std::string>& args, RunArgs& a) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& s = args[i];
-    if (s == "--help" || s == "-h") {
-      std::cout << kUsage;
-      return 0;
-    } else if (s == "--version") {
-      std::cout << "scole-sim " << scole::kVersion << "\n";
-      return 0;
-    } else if (s == "-o") {
-      if (i + 1 >= args.size()) {
-        std::cerr << "scole-sim: -o needs a directory\n" << kUsage;
-        return 1;
-      }
-      a.out_dir = args[++i];
+    if (s == "-o") {
+      const auto v = Value(args, i);
+      if (!v) return Usage("-o needs a directory");
+      a.out_dir = *v;
+    } else if (s == "--set") {
+      const auto v = Value(args, i);
+      if (!v) return Usage("--set needs KEY.PATH=VALUE");
+      a.sets.push_back(*v);
+    } else if (s.rfind("--set=", 0) == 0) {
+      a.sets.push_back(s.substr(6));
+    } else if (s == "--print-config") {
+      a.print_config = true;
     } else if (s == "--quiet" || s == "-q") {
       a.quiet = true;
     } else if (!s.empty() && s[0] == '-') {
-      std::cerr << "scole-sim: unknown option '" << s << "'\n" << kUsage;
-      return 1;
+      return Usage("unknown option '" + s + "'");
     } else if (a.config.empty()) {
       a.config = s;
     } else {
@@ -72,33 +101,171 @@ int main(int argc, char** argv) {
     std::cerr << kUsage;
     return 1;
   }
-  try {
-    const scole::sim::Scenario scenario = scole::sim::LoadScenario(a.config);
-    scole::io::AtomicOutputs out(a.out_dir);
-    std::string report;
-    if (scenario.simulation) {
-      const scole::sim::SimulationJobResult r = scole::sim::RunSimulationJob(scenario);
-      out.Add("summary.json", r.summary.Dump());
-      out.Add("history.csv", r.history_csv);
-      for (const auto& [name, text] : r.matrices) out.Add(name, text);
-      report = r.report;
+  return std::nullopt;
+}
+
+std::optional<int> ParseSweepArgs(const std::vector<std::string>& args, SweepArgs& a) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& s = args[i];
+    if (s == "-o") {
+      const auto v = Value(args, i);
+      if (!v) return Usage("-o needs a directory");
+      a.out_dir = *v;
+    } else if (s == "-j") {
+      const auto v = Value(args, i);
+      std::size_t used = 0;
+      int n = 0;
+      try {
+        n = v ? std::stoi(*v, &used) : 0;
+      } catch (const std::exception&) {
+      }
+      if (!v || used != v->size() || n < 1 || n > 1024) return Usage("-j needs a number of jobs from 1 to 1024");
+      a.jobs = n;
+    } else if (s == "--resume") {
+      a.resume = true;
+    } else if (s == "--quiet" || s == "-q") {
+      a.quiet = true;
+    } else if (!s.empty() && s[0] == '-') {
+      return Usage("unknown option '" + s + "'");
+    } else if (a.file.empty()) {
+      a.file = s;
     } else {
-      const scole::sim::ModalJobResult r = scole::sim::RunModalJob(scenario);
-      out.Add("summary.json", r.summary.Dump());
-      out.Add("modes.csv", r.modes_csv);
-      report = r.report;
+      std::cerr << "scole-sim: more than one sweep file ('" << a.file << "', '" << s << "')\n";
+      return 1;
     }
-    if (!a.out_dir.empty()) out.Commit();
-    if (!a.quiet) std::cout << report;
-    return 0;
+  }
+  if (a.file.empty()) return Usage("sweep needs a sweep file");
+  if (a.out_dir.empty()) return Usage("sweep needs -o DIR");
+  return std::nullopt;
+}
+
+std::string Format(const char* fmt, double a, double b) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, fmt, a, b);
+  return buf;
+}
+
+int RunScenario(const std::vector<std::string>& args) {
+  RunArgs a;
+  if (const auto rc = ParseRunArgs(args, a)) return *rc;
+  using scole::sim::RunStatus;
+  try {
+    std::vector<scole::io::ConfigOverride> overrides;
+    for (const auto& s : a.sets) overrides.push_back(scole::io::ParseSetArgument(s));
+    if (a.print_config) {
+      std::cout << scole::sim::PrintScenario(scole::sim::LoadScenario(a.config, overrides));
+      return 0;
+    }
+    scole::sim::RunRequest q;
+    q.config = a.config;
+    q.overrides = std::move(overrides);
+    q.out_dir = a.out_dir;
+    q.stop = &scole::cli::InstallStopHandlers();
+    scole::cli::ProgressBar bar("run", !a.quiet);
+    q.progress = [&bar](double t, double t_end) {
+      bar.Update(t_end > 0 ? t / t_end : 1, Format("t = %.2f of %.2f s", t, t_end));
+    };
+    const scole::sim::RunOutcome o = scole::sim::RunCase(q);
+    bar.Finish();
+    switch (o.status) {
+      case RunStatus::kOk:
+        if (!a.quiet) std::cout << o.report;
+        break;
+      case RunStatus::kInputError: std::cerr << "scole-sim: error: " << o.message << "\n"; break;
+      case RunStatus::kNumericalFailure: std::cerr << "scole-sim: numerical failure: " << o.message << "\n"; break;
+      case RunStatus::kInterrupted:
+        std::cerr << "scole-sim: stopped by signal " << q.stop->load() << "; no results written\n";
+        break;
+    }
+    return scole::sim::ExitCode(o.status, q.stop->load());
   } catch (const scole::InputError& e) {
     std::cerr << "scole-sim: error: " << e.what() << "\n";
     return 1;
-  } catch (const scole::NumericalError& e) {
-    std::cerr << "scole-sim: numerical failure: " << e.what();
-    if (!e.flag().empty()) std::cerr << " [" << e.flag() << "]";
-    std::cerr << "\n";
-    return 2;
+  }
+}
+
+/// Counts of each status, "3 ok, 1 input_error".
+std::string Tally(const std::vector<scole::sweep::CaseResult>& results) {
+  std::map<std::string, int> n;
+  int resumed = 0;
+  for (const auto& r : results) {
+    ++n[scole::sim::ToString(r.status)];
+    resumed += r.resumed ? 1 : 0;
+  }
+  std::string s;
+  for (const auto& [status, count] : n) s += (s.empty() ? "" : ", ") + std::to_string(count) + " " + status;
+  if (resumed) s += " (" + std::to_string(resumed) + " finished before, not run again)";
+  return s;
+}
+
+int RunSweep(const std::vector<std::string>& args, int* argc, char*** argv) {
+  SweepArgs a;
+  if (const auto rc = ParseSweepArgs(args, a)) return *rc;
+  const auto world = scole::sweep::Communicator::Create(argc, argv);
+  const bool root = world->rank() == 0;
+  scole::sweep::SweepSpec spec;
+  try {
+    spec = scole::sweep::LoadSweep(a.file);
+  } catch (const scole::InputError& e) {
+    if (root) std::cerr << "scole-sim: error: " << e.what() << "\n";
+    return 1;
+  }
+  const std::atomic<int>& stop = scole::cli::InstallStopHandlers();
+  scole::cli::ProgressBar bar(world->size() > 1 ? "sweep (rank 0)" : "sweep", root && !a.quiet);
+  scole::sweep::SweepOptions options;
+  options.out_dir = a.out_dir;
+  options.jobs = a.jobs;
+  options.resume = a.resume;
+  options.rank = world->rank();
+  options.ranks = world->size();
+  options.stop = &stop;
+  options.on_case_done = [&bar](int done, int total) {
+    bar.Update(static_cast<double>(done) / total, Format("%.0f of %.0f cases", done, total));
+  };
+  const auto mine = scole::sweep::RunSweepCases(spec, options);
+  bar.Finish();
+  // Every rank takes part in the gather, interrupted or not; rank 0 writes the table.
+  std::vector<scole::sweep::CaseResult> all;
+  for (const auto& text : world->GatherToRoot(scole::sweep::EncodeResults(mine)))
+    for (auto& r : scole::sweep::DecodeResults(text)) all.push_back(std::move(r));
+  const int stopped = world->Broadcast(stop.load());
+  if (!root) return stopped ? 128 + stopped : 0;
+  std::sort(all.begin(), all.end(), [](const auto& x, const auto& y) { return x.id < y.id; });
+  if (all.size() != spec.cases.size()) {
+    std::cerr << "scole-sim: sweep stopped" << (stopped ? " by signal " + std::to_string(stopped) : std::string())
+              << " after " << all.size() << " of " << spec.cases.size()
+              << " cases; sweep.csv not written (run again with --resume)\n";
+    return 128 + (stopped ? stopped : 15);
+  }
+  scole::io::AtomicOutputs out(a.out_dir);
+  out.Add("sweep.csv", scole::sweep::SweepTable(spec, all));
+  try {
+    out.Commit();
+  } catch (const scole::InputError& e) {
+    std::cerr << "scole-sim: error: " << e.what() << "\n";
+    return 1;
+  }
+  if (!a.quiet)
+    std::cout << "sweep: " << spec.cases.size() << " cases: " << Tally(all) << "; table " << a.out_dir
+              << "/sweep.csv\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    for (const auto& s : args)
+      if (s == "--help" || s == "-h") {
+        std::cout << kUsage;
+        return 0;
+      } else if (s == "--version") {
+        std::cout << "scole-sim " << scole::kVersion << "\n";
+        return 0;
+      }
+    if (!args.empty() && args[0] == "sweep") return RunSweep({args.begin() + 1, args.end()}, &argc, &argv);
+    return RunScenario(args);
   } catch (const std::exception& e) {
     std::cerr << "scole-sim: internal error: " << e.what() << "\n";
     return 3;

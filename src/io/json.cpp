@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -128,42 +129,43 @@ void AtomicOutputs::Add(const std::string& name, std::string content) {
   files_.emplace_back(name, std::move(content));
 }
 
+namespace {
+/// A fresh name for a staging directory (unique per process and commit: sweeps commit from
+/// several threads at once).
+std::string StagingName() {
+  static std::atomic<unsigned> counter{0};
+  return ".staging-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+}
+}  // namespace
+
 void AtomicOutputs::Commit() const {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(dir_, ec);
   if (ec) throw InputError({dir_, 0, 0}, "-o", "cannot create the output directory: " + ec.message());
-  const std::string tag = ".tmp-" + std::to_string(::getpid());
-  std::vector<std::pair<fs::path, fs::path>> moves;
+  // Every file is written into a staging directory inside DIR (same file system, so renames
+  // are atomic), checked, then renamed into place; a failure removes the staging directory.
+  const fs::path staging = fs::path(dir_) / StagingName();
+  fs::create_directory(staging, ec);
+  if (ec) throw InputError({dir_, 0, 0}, "-o", "cannot write in the output directory: " + ec.message());
+  auto fail = [&](const fs::path& at, const std::string& message) {
+    fs::remove_all(staging, ec);
+    throw InputError({at.string(), 0, 0}, "-o", message);
+  };
   for (const auto& [name, content] : files_) {
-    const fs::path final_path = fs::path(dir_) / name;
-    const fs::path tmp = fs::path(dir_) / ("." + name + tag);
-    std::ofstream out(tmp, std::ios::binary);
+    std::ofstream out(staging / name, std::ios::binary);
     out << content;
     out.close();
-    if (!out) {
-      for (const auto& m : moves) fs::remove(m.first, ec);
-      fs::remove(tmp, ec);
-      throw InputError({final_path.string(), 0, 0}, "-o", "cannot write the output file");
-    }
-    moves.emplace_back(tmp, final_path);
+    if (!out) fail(fs::path(dir_) / name, "cannot write the output file");
   }
   // Check every target before renaming any, so that a failure leaves nothing new behind.
-  auto cleanup = [&] {
-    for (const auto& m : moves) fs::remove(m.first, ec);
-  };
-  for (const auto& [tmp, final_path] : moves)
-    if (fs::is_directory(final_path, ec)) {
-      cleanup();
-      throw InputError({final_path.string(), 0, 0}, "-o", "the output name is taken by a directory");
-    }
-  for (const auto& [tmp, final_path] : moves) {
-    fs::rename(tmp, final_path, ec);
-    if (ec) {
-      cleanup();
-      throw InputError({final_path.string(), 0, 0}, "-o", "cannot rename the output into place: " + ec.message());
-    }
+  for (const auto& [name, content] : files_)
+    if (fs::is_directory(fs::path(dir_) / name, ec)) fail(fs::path(dir_) / name, "the output name is taken by a directory");
+  for (const auto& [name, content] : files_) {
+    fs::rename(staging / name, fs::path(dir_) / name, ec);
+    if (ec) fail(fs::path(dir_) / name, "cannot rename the output into place: " + ec.message());
   }
+  fs::remove_all(staging, ec);
 }
 
 }  // namespace scole::io

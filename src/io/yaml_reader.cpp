@@ -8,7 +8,7 @@
 
 namespace scole::io::detail {
 
-YamlReader YamlReader::Load(const std::string& path) {
+YAML::Node LoadYamlFile(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError({path, 0, 0}, "", "is a directory, not a file", "", "a YAML file");
@@ -19,17 +19,32 @@ YamlReader YamlReader::Load(const std::string& path) {
   try {
     YAML::Node n = YAML::Load(ss.str());
     if (!n || n.IsNull()) throw InputError({path, 1, 1}, "", "the file is empty", "", "a YAML map");
-    return YamlReader(n, path, "");
+    return n;
   } catch (const YAML::Exception& e) {
     throw InputError({path, e.mark.line + 1, e.mark.column + 1}, "", "YAML syntax error: " + e.msg);
   }
 }
 
-SourceLocation YamlReader::where() const {
-  const YAML::Mark m = node_.Mark();
+YamlReader YamlReader::Load(const std::string& path, const std::vector<ConfigOverride>& overrides) {
+  YAML::Node n = LoadYamlFile(path);
+  ApplyOverrides(n, overrides);
+  return YamlReader(n, path, "", std::make_shared<const std::vector<ConfigOverride>>(overrides));
+}
+
+bool IsAtOrBelow(const std::string& path, const std::string& key) {
+  if (path.compare(0, key.size(), key) != 0) return false;
+  return path.size() == key.size() || path[key.size()] == '.' || path[key.size()] == '[';
+}
+
+SourceLocation YamlReader::Locate(const std::string& path, const YAML::Mark& m) const {
+  if (overrides_)  // the last override of a key is the one that counts
+    for (auto it = overrides_->rbegin(); it != overrides_->rend(); ++it)
+      if (IsAtOrBelow(path, it->key)) return it->origin;
   if (m.is_null()) return {file_, 0, 0};
   return {file_, m.line + 1, m.column + 1};
 }
+
+SourceLocation YamlReader::where() const { return Locate(path_, node_.Mark()); }
 
 void YamlReader::Fail(const std::string& message, const std::string& value,
                       const std::string& allowed) const {
@@ -56,11 +71,12 @@ void YamlReader::ExpectMap() const {
   std::vector<std::string> seen;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const YAML::Mark m = it->first.Mark();
-    const SourceLocation at{file_, m.line + 1, m.column + 1};
-    if (!it->first.IsScalar()) throw InputError(at, path_, "a key must be a plain name", Scalar(it->first), "a name");
+    if (!it->first.IsScalar())
+      throw InputError(Locate(path_, m), path_, "a key must be a plain name", Scalar(it->first), "a name");
     const std::string k = it->first.Scalar();
+    const std::string p = path_.empty() ? k : path_ + "." + k;
     for (const auto& s : seen)
-      if (s == k) throw InputError(at, path_.empty() ? k : path_ + "." + k, "duplicate key", k, "each key once");
+      if (s == k) throw InputError(Locate(p, m), p, "duplicate key", k, "each key once");
     seen.push_back(k);
   }
 }
@@ -72,9 +88,8 @@ void YamlReader::ExpectMap(std::initializer_list<const char*> allowed) const {
     bool ok = false;
     for (const char* a : allowed) ok = ok || k == a;
     if (!ok) {
-      const YAML::Mark m = it->first.Mark();
-      throw InputError({file_, m.line + 1, m.column + 1}, path_.empty() ? k : path_ + "." + k,
-                       "unknown key", k, Join(allowed));
+      const std::string p = path_.empty() ? k : path_ + "." + k;
+      throw InputError(Locate(p, it->first.Mark()), p, "unknown key", k, Join(allowed));
     }
   }
 }
@@ -87,11 +102,11 @@ YamlReader YamlReader::operator[](const std::string& key) const {
   ExpectMap();
   const std::string p = path_.empty() ? key : path_ + "." + key;
   if (!node_[key]) throw InputError(where(), p, "missing required key");
-  return YamlReader(node_[key], file_, p);
+  return Child(node_[key], p);
 }
 
 YamlReader YamlReader::At(std::size_t i) const {
-  return YamlReader(node_[i], file_, path_ + "[" + std::to_string(i) + "]");
+  return Child(node_[i], path_ + "[" + std::to_string(i) + "]");
 }
 
 std::vector<std::pair<std::string, YamlReader>> YamlReader::Items() const {
@@ -99,7 +114,7 @@ std::vector<std::pair<std::string, YamlReader>> YamlReader::Items() const {
   std::vector<std::pair<std::string, YamlReader>> out;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string k = it->first.Scalar();
-    out.emplace_back(k, YamlReader(it->second, file_, path_.empty() ? k : path_ + "." + k));
+    out.emplace_back(k, Child(it->second, path_.empty() ? k : path_ + "." + k));
   }
   return out;
 }

@@ -4,21 +4,27 @@
 #include <yaml-cpp/yaml.h>
 
 #include <initializer_list>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "scole/core/error.hpp"
 #include "scole/core/types.hpp"
+#include "scole/io/config_override.hpp"
 
 namespace scole::io::detail {
 
 class YamlReader {
  public:
-  /// Parses `path`; throws InputError on a missing file or a YAML syntax error.
-  static YamlReader Load(const std::string& path);
-  YamlReader(YAML::Node node, std::string file, std::string path)
-      : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+  /// Parses `path` and applies `overrides` to the tree; throws InputError on a missing file,
+  /// a YAML syntax error or a malformed override. Errors at or below an overridden key name
+  /// the override's origin instead of the file's line.
+  static YamlReader Load(const std::string& path, const std::vector<ConfigOverride>& overrides = {});
+  YamlReader(YAML::Node node, std::string file, std::string path,
+             std::shared_ptr<const std::vector<ConfigOverride>> overrides = {})
+      : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)),
+        overrides_(std::move(overrides)) {}
 
   const std::string& file() const { return file_; }
   const std::string& path() const { return path_; }
@@ -59,10 +65,28 @@ class YamlReader {
   double Positive(bool allow_zero = false) const;
 
  private:
+  /// The place to report for the key at `path` whose YAML mark is `m`.
+  SourceLocation Locate(const std::string& path, const YAML::Mark& m) const;
+  YamlReader Child(YAML::Node node, std::string path) const {
+    return YamlReader(std::move(node), file_, std::move(path), overrides_);
+  }
+
   YAML::Node node_;
   std::string file_;
   std::string path_;
+  std::shared_ptr<const std::vector<ConfigOverride>> overrides_;
 };
+
+/// Parses a YAML file (no strictness yet); throws InputError on a missing file or a syntax error.
+YAML::Node LoadYamlFile(const std::string& path);
+
+/// Sets each override's value in `root` (creating missing maps on the way). Throws InputError
+/// naming the override's origin when a key path runs through a scalar or a list index is out
+/// of range, or the value is not valid YAML.
+void ApplyOverrides(YAML::Node root, const std::vector<ConfigOverride>& overrides);
+
+/// True when `path` is `key` or lies below it (`key.x`, `key[0]`).
+bool IsAtOrBelow(const std::string& path, const std::string& key);
 
 /// A path relative to the directory of `base_file` (absolute paths unchanged).
 std::string Resolve(const std::string& base_file, const std::string& relative);

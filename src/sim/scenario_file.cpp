@@ -67,8 +67,8 @@ PaperReference LoadReference(const std::string& path, const model::ModelSpec& mo
 
 }  // namespace
 
-Scenario LoadScenario(const std::string& path) {
-  const YamlReader root = YamlReader::Load(path);
+Scenario LoadScenario(const std::string& path, const std::vector<io::ConfigOverride>& overrides) {
+  const YamlReader root = YamlReader::Load(path, overrides);
   root.ExpectMap({"model", "environment", "modes", "reference", "simulation", "maneuver"});
   Scenario s;
   s.file = path;
@@ -262,6 +262,7 @@ Scenario LoadScenario(const std::string& path) {
   if (root.Has("reference")) {
     const YamlReader r = root["reference"];
     const std::string ref_file = io::detail::Resolve(path, r.AsString());
+    s.reference_file = ref_file;
     try {
       s.reference = LoadReference(ref_file, s.model, r);
     } catch (const InputError& e) {

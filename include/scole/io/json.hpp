@@ -44,8 +44,10 @@ class Json {
   std::vector<std::pair<std::string, Json>> members_;
 };
 
-/// Writes files so that a reader never sees half of one: each goes to a temporary name in
-/// the same directory and is renamed into place by Commit(). Nothing is written before.
+/// Writes files so that a reader never sees half of one: all are written into a staging
+/// directory inside the target (DIR/.staging-<pid>-<n>/) and renamed into place by Commit()
+/// once every one is complete; the staging directory is then removed. Nothing is written
+/// before Commit().
 class AtomicOutputs {
  public:
   explicit AtomicOutputs(std::string dir) : dir_(std::move(dir)) {}

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "scole/core/types.hpp"
+#include "scole/io/config_override.hpp"
 #include "scole/model/model_spec.hpp"
 
 namespace scole::sim {
@@ -90,11 +91,17 @@ struct Scenario {
   EnvironmentConfig environment;
   ModesConfig modes;
   std::optional<PaperReference> reference;
+  std::string reference_file;  ///< resolved path of the reference values, if any
   std::optional<SimulationConfig> simulation;  ///< present: a simulation run, else the modal job
   ManeuverConfig maneuver;
 };
 
-/// Loads a scenario and the files it names. Throws InputError.
-Scenario LoadScenario(const std::string& path);
+/// Loads a scenario and the files it names, with `overrides` applied to the scenario's YAML
+/// tree before the strict parse (--set, sweep cases). Throws InputError.
+Scenario LoadScenario(const std::string& path, const std::vector<io::ConfigOverride>& overrides = {});
+
+/// The scenario fully resolved (every default filled in) as a YAML scenario file that reads
+/// back to the same Scenario (--print-config, a sweep case's config.yaml). Paths are absolute.
+std::string PrintScenario(const Scenario& scenario);
 
 }  // namespace scole::sim

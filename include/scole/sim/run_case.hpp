@@ -1,0 +1,60 @@
+#pragma once
+/// @file run_case.hpp
+/// One run of a scenario into an output directory, as the command line and each sweep case do
+/// it: load (with overrides), run the modal or the simulation job, write the results whole or
+/// not at all, and on failure DIR/error.json instead. Catches InputError and NumericalError and
+/// turns them into a status; other exceptions (bugs) pass through.
+#include <atomic>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "scole/io/config_override.hpp"
+#include "scole/sim/simulation_job.hpp"
+
+namespace scole::sim {
+
+enum class RunStatus { kOk, kInputError, kNumericalFailure, kInterrupted };
+/// "ok", "input_error", "numerical_failure", "interrupted" (sweep.csv, error.json).
+const char* ToString(RunStatus s);
+/// The exit code of the command line: 0, 1, 2; interrupted: 128 + the signal number.
+int ExitCode(RunStatus s, int signal_number = 0);
+
+/// Thrown from the progress hook when a stop was requested (SIGTERM, SIGINT).
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted() : std::runtime_error("interrupted") {}
+};
+
+struct RunRequest {
+  std::string config;                         ///< scenario file
+  std::vector<io::ConfigOverride> overrides;  ///< --set, or a sweep case's parameters
+  std::string out_dir;                        ///< empty: write nothing
+  bool write_config = false;                  ///< also write DIR/config.yaml (sweep cases)
+  ProgressFn progress;                        ///< may be empty
+  /// Non-zero (a signal number): stop at the next output time, write nothing. May be null.
+  const std::atomic<int>* stop = nullptr;
+};
+
+struct RunOutcome {
+  RunStatus status = RunStatus::kOk;
+  std::string message;       ///< the error, one line (not ok)
+  std::string report;        ///< the console tables (ok)
+  std::string summary_json;  ///< summary.json's text (ok)
+  /// The resolved scenario (PrintScenario) when it loads, else the YAML tree with the
+  /// overrides applied; empty if even that could not be read.
+  std::string config_text;
+  double wall_time = 0;      ///< [s], the whole case
+};
+
+/// Runs the request. With out_dir: on success DIR/summary.json and modes.csv or history.csv
+/// (and the job's other files; a stale error.json is removed); on failure DIR/error.json
+/// (docs/results.md) and nothing else new; interrupted: nothing. Every file goes through a
+/// staging directory and is renamed into place when all are written (io::AtomicOutputs).
+RunOutcome RunCase(const RunRequest& request);
+
+/// The resolved scenario text of `config` with `overrides`, or the merged YAML tree when it
+/// does not load (what RunCase writes as config.yaml). Never throws InputError.
+std::string CaseConfigText(const std::string& config, const std::vector<io::ConfigOverride>& overrides);
+
+}  // namespace scole::sim

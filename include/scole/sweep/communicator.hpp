@@ -1,0 +1,29 @@
+#pragma once
+/// @file communicator.hpp
+/// The processes a sweep runs on: one, or the ranks of an MPI job (`mpiexec -n N scole-sim
+/// sweep ...`). MPI is used only when the program was built with it (configure-time option,
+/// on when found) and was started by mpiexec; no MPI type appears here.
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace scole::sweep {
+
+class Communicator {
+ public:
+  /// MPI's world when built with MPI and launched by mpiexec (MPI_Init here, MPI_Finalize in
+  /// the destructor), otherwise a single process.
+  static std::unique_ptr<Communicator> Create(int* argc, char*** argv);
+  virtual ~Communicator() = default;
+  virtual int rank() const = 0;
+  virtual int size() const = 0;
+  /// Every rank's text, in rank order, on rank 0; an empty list on the others.
+  virtual std::vector<std::string> GatherToRoot(const std::string& mine) = 0;
+  /// Rank 0's value on every rank (e.g. whether the sweep file loaded).
+  virtual int Broadcast(int value_on_root) = 0;
+};
+
+/// True when the program was built with MPI support.
+bool BuiltWithMpi();
+
+}  // namespace scole::sweep

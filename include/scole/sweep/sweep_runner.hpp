@@ -1,0 +1,47 @@
+#pragma once
+/// @file sweep_runner.hpp
+/// Runs the cases of a sweep (in-process, on a pool of threads) and writes the table
+/// DIR/sweep.csv (docs/results.md). A failing case is recorded and the sweep goes on.
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "scole/sim/run_case.hpp"
+#include "scole/sweep/sweep_spec.hpp"
+
+namespace scole::sweep {
+
+/// What the table says about one case.
+struct CaseResult {
+  int id = 0;
+  sim::RunStatus status = sim::RunStatus::kOk;
+  std::vector<std::string> values;  ///< the report keys' values (text), empty when absent
+  std::string message;              ///< the error, if any
+  double wall_time = 0;             ///< [s]; 0 when resumed
+  bool resumed = false;             ///< finished before (--resume), not run again
+};
+
+struct SweepOptions {
+  std::string out_dir;   ///< DIR: DIR/case-NNNN/, DIR/sweep.csv
+  int jobs = 1;          ///< worker threads
+  bool resume = false;   ///< skip cases whose summary.json exists and whose config.yaml matches
+  int rank = 0;          ///< this process's share: the cases with id % ranks == rank
+  int ranks = 1;
+  const std::atomic<int>* stop = nullptr;  ///< non-zero: finish no further case
+  /// Called (under a lock) after each case of this process: cases done, cases of this process.
+  std::function<void(int done, int total)> on_case_done;
+};
+
+/// Runs this process's cases; returns their results in case order. Cases interrupted by a stop
+/// are left out.
+std::vector<CaseResult> RunSweepCases(const SweepSpec& spec, const SweepOptions& options);
+
+/// sweep.csv: a header, then one row per result in the given order.
+std::string SweepTable(const SweepSpec& spec, const std::vector<CaseResult>& results);
+
+/// Results as one line of text each, to send between MPI ranks; Decode(Encode(r)) == r.
+std::string EncodeResults(const std::vector<CaseResult>& results);
+std::vector<CaseResult> DecodeResults(const std::string& text);
+
+}  // namespace scole::sweep

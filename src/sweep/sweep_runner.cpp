@@ -1,0 +1,241 @@
+// Running a sweep's cases on a pool of threads, and its table (docs/results.md, sweep.csv).
+//
+// Cases run in-process, one scenario at a time per thread: the jobs share nothing mutable
+// (each builds its own model, CVODE context and outputs), so threads are safe and a case
+// costs only its job. Pictures are the exception (PLplot and the OSMesa renderer are not
+// thread-safe): a sweep whose base or cases have an `output` section runs its cases one at a
+// time (docs/config.md, "Sweeps").
+#include "scole/sweep/sweep_runner.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+namespace scole::sweep {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::optional<std::string> ReadFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// The value at `key` (a.b[2]) of a parsed summary.json, as text; empty when absent.
+std::string ValueAt(YAML::Node node, const std::string& key) {
+  std::size_t i = 0;
+  while (i < key.size() && node) {
+    if (key[i] == '.') ++i;
+    if (key[i] == '[') {
+      const std::size_t close = key.find(']', i);
+      const std::size_t index = std::stoul(key.substr(i + 1, close - i - 1));
+      if (!node.IsSequence() || index >= node.size()) return "";
+      node.reset(node[index]);
+      i = close + 1;
+      continue;
+    }
+    const std::size_t end = key.find_first_of(".[", i);
+    const std::string name = key.substr(i, end == std::string::npos ? std::string::npos : end - i);
+    if (!node.IsMap() || !node[name]) return "";
+    node.reset(node[name]);
+    i = end == std::string::npos ? key.size() : end;
+  }
+  if (!node || node.IsNull()) return "";
+  if (node.IsScalar()) return node.Scalar();
+  YAML::Emitter e;
+  e << YAML::Flow << node;
+  return e.c_str();
+}
+
+std::vector<std::string> ReportValues(const std::string& summary_json, const std::vector<std::string>& keys) {
+  std::vector<std::string> v;
+  YAML::Node root;
+  try {
+    root = YAML::Load(summary_json);  // JSON is YAML
+  } catch (const YAML::Exception&) {
+    return std::vector<std::string>(keys.size());
+  }
+  for (const auto& k : keys) v.push_back(ValueAt(root, k));
+  return v;
+}
+
+/// --resume: the case finished before with the same resolved config.
+std::optional<std::string> FinishedSummary(const fs::path& dir, const std::string& config_text) {
+  if (config_text.empty()) return std::nullopt;
+  const auto config = ReadFile(dir / "config.yaml");
+  if (!config || *config != config_text) return std::nullopt;
+  return ReadFile(dir / "summary.json");
+}
+
+struct Runner {
+  const SweepSpec& spec;
+  const SweepOptions& options;
+  std::mutex pictures;  // PLplot and OSMesa are not thread-safe: one picture-making case at a time
+
+  CaseResult Run(const SweepCase& c) {
+    CaseResult r;
+    r.id = c.id;
+    const fs::path dir = fs::path(options.out_dir) / CaseDirName(c.id);
+    if (options.resume) {
+      if (const auto summary = FinishedSummary(dir, sim::CaseConfigText(spec.base, c.overrides))) {
+        r.resumed = true;
+        r.values = ReportValues(*summary, spec.report);
+        return r;
+      }
+    }
+    std::error_code ec;
+    fs::remove_all(dir, ec);  // a case directory holds one run's results, never two runs' mixed
+    sim::RunRequest q;
+    q.config = spec.base;
+    q.overrides = c.overrides;
+    q.out_dir = dir.string();
+    q.write_config = true;
+    q.stop = options.stop;
+    std::unique_lock<std::mutex> lock(pictures, std::defer_lock);
+    if (spec.pictures) lock.lock();
+    const sim::RunOutcome o = sim::RunCase(q);
+    r.status = o.status;
+    r.message = o.message;
+    r.wall_time = o.wall_time;
+    r.values = o.status == sim::RunStatus::kOk ? ReportValues(o.summary_json, spec.report)
+                                               : std::vector<std::string>(spec.report.size());
+    return r;
+  }
+};
+
+std::string CsvCell(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+}  // namespace
+
+std::vector<CaseResult> RunSweepCases(const SweepSpec& spec, const SweepOptions& options) {
+  std::vector<const SweepCase*> mine;
+  for (const auto& c : spec.cases)
+    if (c.id % options.ranks == options.rank) mine.push_back(&c);
+  std::vector<std::optional<CaseResult>> slots(mine.size());
+  Runner runner{spec, options, {}};
+  std::atomic<std::size_t> next{0};
+  std::mutex done_lock;
+  int done = 0;
+  auto work = [&] {
+    for (std::size_t i = next++; i < mine.size(); i = next++) {
+      if (options.stop && options.stop->load() != 0) return;
+      CaseResult r = runner.Run(*mine[i]);
+      if (r.status == sim::RunStatus::kInterrupted) return;
+      slots[i] = std::move(r);
+      const std::lock_guard<std::mutex> g(done_lock);
+      ++done;
+      if (options.on_case_done) options.on_case_done(done, static_cast<int>(mine.size()));
+    }
+  };
+  const int threads = std::max(1, std::min<int>(options.jobs, static_cast<int>(mine.size())));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  std::vector<CaseResult> results;
+  for (auto& s : slots)
+    if (s) results.push_back(std::move(*s));
+  return results;
+}
+
+std::string SweepTable(const SweepSpec& spec, const std::vector<CaseResult>& results) {
+  std::string t = "case";
+  for (const auto& k : spec.parameter_keys) t += "," + CsvCell(k);
+  t += ",status";
+  for (const auto& k : spec.report) t += "," + CsvCell(k);
+  t += ",message,wall_time [s]\n";
+  for (const auto& r : results) {
+    t += CaseDirName(r.id);
+    for (const auto& k : spec.parameter_keys) {
+      std::string v;
+      for (const auto& o : spec.cases[static_cast<std::size_t>(r.id)].overrides)
+        if (o.key == k) v = o.value;
+      t += "," + CsvCell(v);
+    }
+    t += ",";
+    t += sim::ToString(r.status);
+    for (const auto& v : r.values) t += "," + CsvCell(v);
+    char time[32] = "";
+    if (!r.resumed) std::snprintf(time, sizeof time, "%.4f", r.wall_time);
+    t += "," + CsvCell(r.message) + "," + time + "\n";
+  }
+  return t;
+}
+
+namespace {
+constexpr char kSep = '\x1f';  // between fields of an encoded result
+
+std::string Escape(const std::string& s) {
+  std::string e;
+  for (char c : s) e += c == '\n' ? std::string("\\n") : c == '\\' ? std::string("\\\\") : std::string(1, c);
+  return e;
+}
+std::string Unescape(const std::string& s) {
+  std::string u;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '\\' && i + 1 < s.size()) {
+      u += s[i + 1] == 'n' ? '\n' : s[i + 1];
+      ++i;
+    } else {
+      u += s[i];
+    }
+  }
+  return u;
+}
+}  // namespace
+
+std::string EncodeResults(const std::vector<CaseResult>& results) {
+  std::string out;
+  for (const auto& r : results) {
+    char time[40];
+    std::snprintf(time, sizeof time, "%.17g", r.wall_time);
+    out += std::to_string(r.id) + kSep + std::to_string(static_cast<int>(r.status)) + kSep +
+           (r.resumed ? "1" : "0") + kSep + time + kSep + Escape(r.message);
+    for (const auto& v : r.values) out += kSep + Escape(v);
+    out += '\n';
+  }
+  return out;
+}
+
+std::vector<CaseResult> DecodeResults(const std::string& text) {
+  std::vector<CaseResult> results;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::size_t start = 0;
+    for (std::size_t i = 0; i <= line.size(); ++i)
+      if (i == line.size() || line[i] == kSep) {
+        f.push_back(line.substr(start, i - start));
+        start = i + 1;
+      }
+    if (f.size() < 5) continue;
+    CaseResult r;
+    r.id = std::stoi(f[0]);
+    r.status = static_cast<sim::RunStatus>(std::stoi(f[1]));
+    r.resumed = f[2] == "1";
+    r.wall_time = std::stod(f[3]);
+    r.message = Unescape(f[4]);
+    for (std::size_t i = 5; i < f.size(); ++i) r.values.push_back(Unescape(f[i]));
+    results.push_back(std::move(r));
+  }
+  return results;
+}
+
+}  // namespace scole::sweep
