@@ -173,7 +173,7 @@ constexpr SectionPrinter kSections[] = {PrintModel, PrintEnvironment, PrintModes
 
 std::string PrintScenario(const Scenario& s) {
   Writer w;
-  w.Comment(0, "scole-sim: the resolved scenario of " + s.file + " (defaults filled in)");
+  w.Comment(0, "scole-sim: the resolved scenario of " + AbsolutePath(s.file) + " (defaults filled in)");
   for (SectionPrinter p : kSections) p(s, w);
   return w.text();
 }

@@ -62,7 +62,7 @@ endforeach()
 # cli_args(<name> RC <code> ARGS <a|b|...> [STDOUT <regex>] [STDERR <regex>] [TOUCH <file>]
 #          [UNCHANGED <dir>]); '@WORK@' in ARGS/TOUCH/UNCHANGED is the test's scratch directory.
 function(cli_args name)
-  cmake_parse_arguments(A "" "RC;ARGS;STDOUT;STDERR;TOUCH;UNCHANGED" "" ${ARGN})
+  cmake_parse_arguments(A "" "RC;ARGS;STDOUT;STDERR;TOUCH;UNCHANGED;ALSO" "" ${ARGN})
   set(defs -DSIM=${sim} -DRC=${A_RC} "-DARGS=${A_ARGS}" -DWORK=${cli_work}/${name})
   if(DEFINED A_STDOUT)
     list(APPEND defs "-DSTDOUT_REGEX=${A_STDOUT}")
@@ -71,7 +71,7 @@ function(cli_args name)
     list(APPEND defs "-DSTDERR_REGEX=${A_STDERR}")
   endif()
   if(DEFINED A_TOUCH)
-    list(APPEND defs "-DTOUCH=${A_TOUCH}" "-DUNCHANGED=${A_UNCHANGED}")
+    list(APPEND defs "-DTOUCH=${A_TOUCH}" "-DUNCHANGED=${A_UNCHANGED}" "-DALSO=${A_ALSO}")
   endif()
   add_test(NAME cli_${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${cli_dir}/check_args.cmake)
   set_tests_properties(cli_${name} PROPERTIES LABELS "cli;args" TIMEOUT 300)
@@ -93,11 +93,82 @@ cli_args(quiet RC 0 ARGS "${space_config}|--quiet" STDOUT "^$")
 # -o naming an existing file: a clean bad-input error, and the file is left alone.
 cli_args(output_is_a_file RC 1 ARGS "${space_config}|-o|@WORK@/taken/file" STDERR "cannot create the output directory"
          TOUCH "@WORK@/taken/file" UNCHANGED "@WORK@/taken")
-# A failing run leaves an existing output directory exactly as it was.
+# A failing run leaves the files of an earlier run as they were and adds error.json.
 cli_args(failure_keeps_old_outputs RC 1 ARGS "${bad_config}|-o|@WORK@/out" STDERR "^scole-sim: error: "
-         TOUCH "@WORK@/out/summary.json" UNCHANGED "@WORK@/out")
+         TOUCH "@WORK@/out/summary.json" UNCHANGED "@WORK@/out" ALSO error.json)
 
 # The validity guard: the paper's 180-degree roll with shuttle-only actuation leaves the
 # small-motion range (Sec. VIII).
 cli_args(validity_warning_roll180 RC 0 ARGS "${PROJECT_SOURCE_DIR}/data/configs/scole-roll180.yaml"
          STDOUT "warning: the elastic motion leaves the small-motion range")
+
+# --- --set, --print-config, error.json, signals, sweeps (issue 5) -----------------------------
+cli_args(help_sweep RC 0 ARGS --help STDOUT "scole-sim sweep SWEEP\\.yaml -o DIR \\[-j N\\] \\[--resume\\]")
+cli_args(set_ok RC 0 ARGS "${space_config}|--set|modes.count=7|--set|modes.preload=false|--print-config"
+         STDOUT "modes:\n  count: 7\n  preload: false")
+cli_args(set_creates_map RC 0 ARGS "${PROJECT_SOURCE_DIR}/data/configs/scole-roll30.yaml|--set|simulation.initial.mode_amplitude=0.5|--print-config"
+         STDOUT "mode_amplitude: 0.5")
+cli_args(set_runs RC 0 ARGS "${space_config}|--set|modes.count=7|-q|-o|@WORK@/out")
+cli_args(set_unknown_key RC 1 ARGS "${space_config}|--set|modes.cont=7"
+         STDERR "^scole-sim: error: --set modes.cont=7: key 'modes.cont': unknown key \\(got 'cont'; allowed: count, preload")
+cli_args(set_bad_value RC 1 ARGS "${space_config}|--set|modes.count=0"
+         STDERR "^scole-sim: error: --set modes.count=0: key 'modes.count': out of range \\(got '0'; allowed: an integer from 1 to 500\\)")
+cli_args(set_wrong_type RC 1 ARGS "${space_config}|--set|modes.preload=yes"
+         STDERR "^scole-sim: error: --set modes.preload=yes: key 'modes.preload': expected a boolean")
+cli_args(set_no_equals RC 1 ARGS "${space_config}|--set|modes.count" STDERR "--set modes.count: expected key.path=value")
+cli_args(set_bad_path RC 1 ARGS "${space_config}|--set|modes..count=3" STDERR "key 'modes..count': malformed key path")
+cli_args(set_through_scalar RC 1 ARGS "${space_config}|--set|model.units=SI" STDERR "'model' is not a map")
+cli_args(set_bad_index RC 1 ARGS "${PROJECT_SOURCE_DIR}/data/configs/scole-roll30-table.yaml|--set|maneuver.table[9][1]=3"
+         STDERR "key 'maneuver.table\\[9\\]\\[1\\]': list index out of range")
+cli_args(set_missing RC 1 ARGS "${space_config}|--set" STDERR "--set needs KEY.PATH=VALUE")
+cli_args(print_config_bad RC 1 ARGS "${bad_config}|--print-config" STDERR "key 'modes.count': out of range")
+cli_args(sweep_without_o RC 1 ARGS "sweep|${PROJECT_SOURCE_DIR}/data/sweeps/roll30-mmax-actuation.yaml" STDERR "sweep needs -o DIR")
+cli_args(sweep_bad_jobs RC 1 ARGS "sweep|x.yaml|-j|0|-o|@WORK@" STDERR "-j needs a number of jobs")
+cli_args(sweep_file_missing RC 1 ARGS "sweep|@WORK@/none.yaml|-o|@WORK@/out" STDERR "none\\.yaml: cannot open file")
+
+# The printed config, run again, gives the same summary.json (timings and file names apart).
+foreach(config data/configs/scole-roll30.yaml data/configs/scole-lab.yaml data/configs/scole-roll30-table.yaml
+               data/configs/free-tumble.yaml data/configs/scole-lab-slew.yaml tests/cli/data/hanging-si-lab.yaml)
+  get_filename_component(name ${config} NAME_WE)
+  add_test(NAME cli_print_config_roundtrip.${name}
+           COMMAND ${cli_python} ${cli_dir}/check_roundtrip.py ${sim} ${PROJECT_SOURCE_DIR}/${config}
+                   ${cli_work}/roundtrip.${name})
+  set_tests_properties(cli_print_config_roundtrip.${name} PROPERTIES LABELS "cli;config" TIMEOUT 300)
+endforeach()
+
+# error.json: bad input (exit 1) and a numerical failure (exit 2: the RHS overflows at t = 0).
+add_test(NAME cli_error_json_input
+         COMMAND ${cli_python} ${cli_dir}/check_error_json.py ${sim} ${cli_work}/error_json_input input_error ${bad_config})
+add_test(NAME cli_error_json_numerical
+         COMMAND ${cli_python} ${cli_dir}/check_error_json.py ${sim} ${cli_work}/error_json_numerical numerical_failure
+                 ${PROJECT_SOURCE_DIR}/data/configs/free-tumble.yaml --set simulation.initial.mode_amplitude=1e200)
+add_test(NAME cli_error_json_set
+         COMMAND ${cli_python} ${cli_dir}/check_error_json.py ${sim} ${cli_work}/error_json_set input_error
+                 ${space_config} --set modes.count=0)
+
+# SIGTERM / SIGINT in the middle of a 25-s orbit run, and of a sweep of such runs.
+set(long_run ${PROJECT_SOURCE_DIR}/data/configs/scole-orbit.yaml --set simulation.duration=6000)
+add_test(NAME cli_sigterm COMMAND ${cli_python} ${cli_dir}/check_sigterm.py ${sim} ${cli_work}/sigterm TERM ${long_run})
+add_test(NAME cli_sigint COMMAND ${cli_python} ${cli_dir}/check_sigterm.py ${sim} ${cli_work}/sigint INT ${long_run})
+add_test(NAME cli_sigterm_sweep COMMAND ${cli_python} ${cli_dir}/check_sigterm.py ${sim} ${cli_work}/sigterm_sweep TERM
+                                        sweep ${cli_dir}/data/sweep-long.yaml -j 2)
+
+# Sweeps: the bundled one (a broken case recorded, the sweep goes on; --resume), a seeded
+# random one, and the bundled one under two MPI ranks against -j 2.
+add_test(NAME cli_sweep_bundled
+         COMMAND ${cli_python} ${cli_dir}/check_sweep.py ${sim} ${cli_work}/sweep_bundled
+                 ${PROJECT_SOURCE_DIR}/data/sweeps/roll30-mmax-actuation.yaml ok,ok,ok,input_error)
+add_test(NAME cli_sweep_random
+         COMMAND ${cli_python} ${cli_dir}/check_sweep.py ${sim} ${cli_work}/sweep_random
+                 ${cli_dir}/data/sweep-random.yaml ok,ok,ok,ok,ok,ok,ok)
+set_tests_properties(cli_error_json_input cli_error_json_numerical cli_error_json_set cli_sigterm cli_sigint
+                     cli_sigterm_sweep cli_sweep_bundled cli_sweep_random PROPERTIES LABELS "cli;sweep" TIMEOUT 300)
+if(SCOLE_HAVE_MPI AND MPIEXEC_EXECUTABLE)
+  add_test(NAME cli_sweep_mpi
+           COMMAND ${cli_python} ${cli_dir}/check_sweep.py ${sim} ${cli_work}/sweep_mpi
+                   ${PROJECT_SOURCE_DIR}/data/sweeps/roll30-mmax-actuation.yaml ok,ok,ok,input_error
+                   --mpi ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2)
+  set_tests_properties(cli_sweep_mpi PROPERTIES LABELS "cli;sweep;mpi" TIMEOUT 300)
+else()
+  message(STATUS "tests/cli: no MPI: cli_sweep_mpi is not built")
+endif()

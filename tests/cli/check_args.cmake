@@ -3,6 +3,7 @@
 #              [-DSTDOUT_REGEX=<regex>] [-DSTDERR_REGEX=<regex>] [-DWORK=<scratch dir>]
 #              [-DTOUCH=<file to create with the text 'old' first>]
 #              [-DUNCHANGED=<directory that must afterwards hold only TOUCH, unchanged>]
+#              [-DALSO=<files besides TOUCH that UNCHANGED must hold, ';'-separated>]
 #              -P check_args.cmake
 # '@WORK@' in ARGS, TOUCH and UNCHANGED stands for WORK (wiped at the start).
 cmake_minimum_required(VERSION 3.20)  # new policies: "@WORK@" stays literal (CMP0053)
@@ -54,8 +55,11 @@ endif()
 if(DEFINED UNCHANGED AND NOT UNCHANGED STREQUAL "")
   file(GLOB left RELATIVE "${UNCHANGED}" "${UNCHANGED}/*" "${UNCHANGED}/.*")
   get_filename_component(touched "${TOUCH}" NAME)
-  if(NOT left STREQUAL "${touched}")
-    string(APPEND problems "\n  ${UNCHANGED} holds '${left}', expected only '${touched}'")
+  set(want ${touched} ${ALSO})
+  list(SORT want)
+  list(SORT left)
+  if(NOT left STREQUAL "${want}")
+    string(APPEND problems "\n  ${UNCHANGED} holds '${left}', expected only '${want}'")
   endif()
 endif()
 if(problems)

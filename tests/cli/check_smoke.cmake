@@ -40,7 +40,10 @@ endif()
 if(NOT out MATCHES "${report_regex}")
   message(FATAL_ERROR "${CONFIG}: no report on stdout\n--- stdout:\n${out}")
 endif()
-if(NOT err STREQUAL "")
+# Runs longer than a second print sparse progress lines on stderr (not a terminal); nothing else.
+string(REGEX REPLACE "(^|\n)run: +[0-9]+ % [^\n]*" "" err_rest "${err}")
+string(STRIP "${err_rest}" err_rest)
+if(NOT err_rest STREQUAL "")
   message(FATAL_ERROR "${CONFIG}: a successful run printed on stderr:\n${err}")
 endif()
 
