@@ -22,3 +22,4 @@ add_subdirectory(cli)    # the scole-sim program: smoke tests and failure paths
 add_subdirectory(dynamics)  # equations of motion, integrals, CVODE
 add_subdirectory(maneuver)  # maneuver planning
 add_subdirectory(render)    # scene, OSMesa renderer, mesh files, plots, VTK series
+add_subdirectory(sweep)     # sweep files, the sweep table

@@ -1,0 +1,168 @@
+// The sweep module: expanding a sweep file into cases (grid order, seeded draws, explicit
+// cases, errors with file:line:column), the table and the results' wire format between ranks.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "scole/core/error.hpp"
+#include "scole/io/config_override.hpp"
+#include "scole/sweep/sweep_runner.hpp"
+#include "scole/sweep/sweep_spec.hpp"
+
+namespace scole::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+
+class sweep_Spec : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("scole-sweep-test-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    std::ofstream(dir_ / "base.yaml") << "model: m.yaml\nenvironment: {type: space}\n";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Sweep(const std::string& text) {
+    const fs::path p = dir_ / "sweep.yaml";
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  /// The message of the InputError that loading `text` throws ("" if none).
+  std::string ErrorOf(const std::string& text) {
+    try {
+      LoadSweep(Sweep(text));
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  fs::path dir_;
+};
+
+std::string Values(const SweepCase& c) {
+  std::string s;
+  for (const auto& o : c.overrides) s += (s.empty() ? "" : " ") + o.key + "=" + o.value;
+  return s;
+}
+
+TEST_F(sweep_Spec, GridIsTheCartesianProductFirstKeySlowest) {
+  const SweepSpec s = LoadSweep(Sweep(
+      "base: base.yaml\n"
+      "parameters:\n"
+      "  - {key: a.x, values: [1, 2]}\n"
+      "  - {key: b, values: [p, q, r]}\n"
+      "report: [energy.final]\n"));
+  ASSERT_EQ(s.cases.size(), 6u);
+  EXPECT_EQ(Values(s.cases[0]), "a.x=1 b=p");
+  EXPECT_EQ(Values(s.cases[2]), "a.x=1 b=r");
+  EXPECT_EQ(Values(s.cases[3]), "a.x=2 b=p");
+  EXPECT_EQ(Values(s.cases[5]), "a.x=2 b=r");
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(s.cases[static_cast<std::size_t>(i)].id, i);
+  EXPECT_EQ(s.parameter_keys, (std::vector<std::string>{"a.x", "b"}));
+  EXPECT_EQ(s.report, (std::vector<std::string>{"energy.final"}));
+  EXPECT_EQ(s.base, (dir_ / "base.yaml").lexically_normal().string());
+  // Each value remembers its place in the sweep file, for the case's error message.
+  EXPECT_EQ(s.cases[3].overrides[0].origin.line, 3);
+  EXPECT_EQ(s.cases[3].overrides[0].origin.column, 28);  // the "2" of [1, 2]
+}
+
+TEST_F(sweep_Spec, ListValuesKeepTheirYamlText) {
+  const SweepSpec s = LoadSweep(Sweep("base: base.yaml\nparameters:\n  - {key: m.axis, values: [[0, 1, 0], x]}\n"));
+  ASSERT_EQ(s.cases.size(), 2u);
+  EXPECT_EQ(s.cases[0].overrides[0].value, "[0, 1, 0]");
+  EXPECT_EQ(s.cases[1].overrides[0].value, "x");
+}
+
+TEST_F(sweep_Spec, UniformDrawsAreSeededAndInRange) {
+  const std::string text =
+      "base: base.yaml\n"
+      "parameters:\n"
+      "  - {key: g, values: [1, 2]}\n"
+      "  - {key: u, uniform: [5, 20]}\n"
+      "samples: 50\n"
+      "seed: 3\n";
+  const SweepSpec a = LoadSweep(Sweep(text));
+  const SweepSpec b = LoadSweep(Sweep(text));
+  ASSERT_EQ(a.cases.size(), 100u);  // grid x samples
+  for (std::size_t i = 0; i < a.cases.size(); ++i) {
+    EXPECT_EQ(Values(a.cases[i]), Values(b.cases[i]));
+    const double u = std::stod(a.cases[i].overrides[1].value);
+    EXPECT_GE(u, 5);
+    EXPECT_LT(u, 20);
+    EXPECT_EQ(a.cases[i].overrides[0].value, i < 50 ? "1" : "2");
+  }
+  const SweepSpec c = LoadSweep(Sweep(text.substr(0, text.size() - 2) + "4\n"));  // seed: 4
+  EXPECT_NE(Values(a.cases[0]), Values(c.cases[0]));
+}
+
+TEST_F(sweep_Spec, ExplicitCasesFollowTheGridAndAddColumns) {
+  const SweepSpec s = LoadSweep(Sweep(
+      "base: base.yaml\n"
+      "parameters: [{key: a, values: [1]}]\n"
+      "cases:\n"
+      "  - {a: -1, b.c: 7}\n"));
+  ASSERT_EQ(s.cases.size(), 2u);
+  EXPECT_EQ(Values(s.cases[1]), "a=-1 b.c=7");
+  EXPECT_EQ(s.parameter_keys, (std::vector<std::string>{"a", "b.c"}));
+}
+
+TEST_F(sweep_Spec, MistakesNameTheLineAndWhatIsAllowed) {
+  EXPECT_NE(ErrorOf("base: base.yaml\nparameters: [{key: a, values: [1]}]\nextra: 1\n")
+                .find(":3:1: key 'extra': unknown key"), std::string::npos);
+  EXPECT_NE(ErrorOf("base: none.yaml\ncases: [{a: 1}]\n").find("key 'base': cannot read the base scenario"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("base: base.yaml\nparameters: [{key: a, uniform: [1, 2]}]\n")
+                .find("uniform parameters need 'samples'"), std::string::npos);
+  EXPECT_NE(ErrorOf("base: base.yaml\nparameters: [{key: a, uniform: [2, 1]}]\nsamples: 2\nseed: 1\n")
+                .find("empty interval"), std::string::npos);
+  EXPECT_NE(ErrorOf("base: base.yaml\nparameters: [{key: a, values: [1], uniform: [1, 2]}]\n")
+                .find("either 'values'"), std::string::npos);
+  EXPECT_NE(ErrorOf("base: base.yaml\nparameters: [{key: 'a..b', values: [1]}]\n").find("not a key path"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("base: base.yaml\n").find("no cases"), std::string::npos);
+}
+
+TEST(sweep_Results, EncodeDecodeRoundTrip) {
+  std::vector<CaseResult> r(2);
+  r[0].id = 3;
+  r[0].values = {"1.5", "", "[1, 2]"};
+  r[0].wall_time = 0.125;
+  r[1].id = 8;
+  r[1].status = sim::RunStatus::kNumericalFailure;
+  r[1].message = "line one\nline\\two, \"quoted\"";
+  r[1].values = {"", "", ""};
+  r[1].resumed = true;
+  const std::vector<CaseResult> d = DecodeResults(EncodeResults(r));
+  ASSERT_EQ(d.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(d[i].id, r[i].id);
+    EXPECT_EQ(d[i].status, r[i].status);
+    EXPECT_EQ(d[i].values, r[i].values);
+    EXPECT_EQ(d[i].message, r[i].message);
+    EXPECT_EQ(d[i].wall_time, r[i].wall_time);
+    EXPECT_EQ(d[i].resumed, r[i].resumed);
+  }
+}
+
+TEST(sweep_Results, TableQuotesFieldsWithCommas) {
+  SweepSpec s;
+  s.parameter_keys = {"a"};
+  s.report = {"energy.final"};
+  s.cases = {{0, {io::ConfigOverride{"a", "[1, 2]", {}}}}};
+  CaseResult r;
+  r.status = sim::RunStatus::kInputError;
+  r.message = "bad, very \"bad\"";
+  r.values = {""};
+  r.wall_time = 0.5;
+  EXPECT_EQ(SweepTable(s, {r}),
+            "case,a,status,energy.final,message,wall_time [s]\n"
+            "case-0000,\"[1, 2]\",input_error,,\"bad, very \"\"bad\"\"\",0.5000\n");
+}
+
+}  // namespace
+}  // namespace scole::sweep
