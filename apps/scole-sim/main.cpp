@@ -11,6 +11,7 @@
 
 #include "progress_bar.hpp"
 #include "scole/core/error.hpp"
+#include "scole/io/hdf5_results.hpp"
 #include "scole/io/json.hpp"
 #include "scole/sim/run_case.hpp"
 #include "scole/sim/scenario.hpp"
@@ -21,8 +22,8 @@
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: scole-sim CONFIG.yaml [-o DIR] [--set KEY.PATH=VALUE ...] [--print-config] [--quiet]
-       scole-sim sweep SWEEP.yaml -o DIR [-j N] [--resume] [--quiet]
+constexpr const char* kUsage = R"(usage: scole-sim CONFIG.yaml [-o DIR] [--hdf5] [--set KEY.PATH=VALUE ...] [--print-config] [--quiet]
+       scole-sim sweep SWEEP.yaml -o DIR [-j N] [--resume] [--hdf5] [--quiet]
        scole-sim --help | --version
 
 Runs the scenario in CONFIG.yaml (docs/config.md): without a 'simulation' section, the mass
@@ -31,6 +32,7 @@ values; with one, the maneuver and the equations of motion integrated with CVODE
 
   -o DIR          write DIR/summary.json and DIR/modes.csv or DIR/history.csv (whole, or not
                   at all); a failed run writes DIR/error.json instead
+  --hdf5          also write DIR/results.h5: the CSV tables and summary.json in one file
   --set K=V       override one value of CONFIG before it is read (repeatable), e.g.
                   --set maneuver.max_moment=20 --set simulation.solver.method=bdf
   --print-config  print the resolved scenario (defaults filled in) as YAML and exit
@@ -53,16 +55,15 @@ int Usage(const std::string& problem) {
   return 1;
 }
 
-struct RunArgs {
-  std::string config, out_dir;
-  std::vector<std::string> sets;
-  bool print_config = false, quiet = false;
-};
-
-struct SweepArgs {
-  std::string file, out_dir;
-  int jobs = 1;
-  bool resume = false, quiet = false;
+/// The command line of a run (CONFIG ...) or of a sweep (sweep SWEEP ...).
+struct Args {
+  std::string file, out_dir;  ///< the scenario or sweep file; -o
+  std::vector<std::string> sets;  ///< run: --set
+  bool print_config = false;      ///< run
+  int jobs = 1;                   ///< sweep: -j
+  bool resume = false;            ///< sweep
+  bool hdf5 = false;              ///< --hdf5
+  bool quiet = false;
 };
 
 /// The value after option args[i]; advances i. Empty optional: missing.
@@ -71,71 +72,62 @@ std::optional<std::string> Value(const std::vector<std::string>& args, std::size
   return args[++i];
 }
 
-std::optional<int> ParseRunArgs(const std::vector<std::string>& args, RunArgs& a) {
+std::optional<int> Jobs(const std::optional<std::string>& v) {
+  std::size_t used = 0;
+  int n = 0;
+  try {
+    n = v ? std::stoi(*v, &used) : 0;
+  } catch (const std::exception&) {
+  }
+  if (!v || used != v->size() || n < 1 || n > 1024) return std::nullopt;
+  return n;
+}
+
+/// Fills `a`; returns an exit code when the command line is wrong (after saying why).
+std::optional<int> ParseArgs(const std::vector<std::string>& args, bool sweep, Args& a) {
+  const std::string what = sweep ? "sweep file" : "config file";
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& s = args[i];
     if (s == "-o") {
       const auto v = Value(args, i);
       if (!v) return Usage("-o needs a directory");
       a.out_dir = *v;
-    } else if (s == "--set") {
+    } else if (s == "--quiet" || s == "-q") {
+      a.quiet = true;
+    } else if (s == "--hdf5") {
+      a.hdf5 = true;
+    } else if (!sweep && s == "--set") {
       const auto v = Value(args, i);
       if (!v) return Usage("--set needs KEY.PATH=VALUE");
       a.sets.push_back(*v);
-    } else if (s.rfind("--set=", 0) == 0) {
+    } else if (!sweep && s.rfind("--set=", 0) == 0) {
       a.sets.push_back(s.substr(6));
-    } else if (s == "--print-config") {
+    } else if (!sweep && s == "--print-config") {
       a.print_config = true;
-    } else if (s == "--quiet" || s == "-q") {
-      a.quiet = true;
-    } else if (!s.empty() && s[0] == '-') {
-      return Usage("unknown option '" + s + "'");
-    } else if (a.config.empty()) {
-      a.config = s;
-    } else {
-      std::cerr << "scole-sim: more than one config file ('" << a.config << "', '" << s << "')\n";
-      return 1;
-    }
-  }
-  if (a.config.empty()) {
-    std::cerr << kUsage;
-    return 1;
-  }
-  return std::nullopt;
-}
-
-std::optional<int> ParseSweepArgs(const std::vector<std::string>& args, SweepArgs& a) {
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& s = args[i];
-    if (s == "-o") {
-      const auto v = Value(args, i);
-      if (!v) return Usage("-o needs a directory");
-      a.out_dir = *v;
-    } else if (s == "-j") {
-      const auto v = Value(args, i);
-      std::size_t used = 0;
-      int n = 0;
-      try {
-        n = v ? std::stoi(*v, &used) : 0;
-      } catch (const std::exception&) {
-      }
-      if (!v || used != v->size() || n < 1 || n > 1024) return Usage("-j needs a number of jobs from 1 to 1024");
-      a.jobs = n;
-    } else if (s == "--resume") {
+    } else if (sweep && s == "-j") {
+      const auto n = Jobs(Value(args, i));
+      if (!n) return Usage("-j needs a number of jobs from 1 to 1024");
+      a.jobs = *n;
+    } else if (sweep && s == "--resume") {
       a.resume = true;
-    } else if (s == "--quiet" || s == "-q") {
-      a.quiet = true;
     } else if (!s.empty() && s[0] == '-') {
       return Usage("unknown option '" + s + "'");
     } else if (a.file.empty()) {
       a.file = s;
     } else {
-      std::cerr << "scole-sim: more than one sweep file ('" << a.file << "', '" << s << "')\n";
+      std::cerr << "scole-sim: more than one " << what << " ('" << a.file << "', '" << s << "')\n";
       return 1;
     }
   }
-  if (a.file.empty()) return Usage("sweep needs a sweep file");
-  if (a.out_dir.empty()) return Usage("sweep needs -o DIR");
+  if (a.file.empty()) {
+    if (sweep) return Usage("sweep needs a sweep file");
+    std::cerr << kUsage;
+    return 1;
+  }
+  if (sweep && a.out_dir.empty()) return Usage("sweep needs -o DIR");
+  if (a.hdf5 && a.out_dir.empty()) return Usage("--hdf5 needs -o DIR");
+  if (a.hdf5 && !scole::io::Hdf5Available())
+    return Usage("--hdf5: this scole-sim was built without HDF5 (install libhdf5-dev, configure again)");
   return std::nullopt;
 }
 
@@ -146,20 +138,21 @@ std::string Format(const char* fmt, double a, double b) {
 }
 
 int RunScenario(const std::vector<std::string>& args) {
-  RunArgs a;
-  if (const auto rc = ParseRunArgs(args, a)) return *rc;
+  Args a;
+  if (const auto rc = ParseArgs(args, false, a)) return *rc;
   using scole::sim::RunStatus;
   try {
     std::vector<scole::io::ConfigOverride> overrides;
     for (const auto& s : a.sets) overrides.push_back(scole::io::ParseSetArgument(s));
     if (a.print_config) {
-      std::cout << scole::sim::PrintScenario(scole::sim::LoadScenario(a.config, overrides));
+      std::cout << scole::sim::PrintScenario(scole::sim::LoadScenario(a.file, overrides));
       return 0;
     }
     scole::sim::RunRequest q;
-    q.config = a.config;
+    q.config = a.file;
     q.overrides = std::move(overrides);
     q.out_dir = a.out_dir;
+    q.hdf5 = a.hdf5;
     q.stop = &scole::cli::InstallStopHandlers();
     scole::cli::ProgressBar bar("run", !a.quiet);
     q.progress = [&bar](double t, double t_end) {
@@ -199,8 +192,8 @@ std::string Tally(const std::vector<scole::sweep::CaseResult>& results) {
 }
 
 int RunSweep(const std::vector<std::string>& args, int* argc, char*** argv) {
-  SweepArgs a;
-  if (const auto rc = ParseSweepArgs(args, a)) return *rc;
+  Args a;
+  if (const auto rc = ParseArgs(args, true, a)) return *rc;
   const auto world = scole::sweep::Communicator::Create(argc, argv);
   const bool root = world->rank() == 0;
   scole::sweep::SweepSpec spec;
@@ -216,6 +209,7 @@ int RunSweep(const std::vector<std::string>& args, int* argc, char*** argv) {
   options.out_dir = a.out_dir;
   options.jobs = a.jobs;
   options.resume = a.resume;
+  options.hdf5 = a.hdf5;
   options.rank = world->rank();
   options.ranks = world->size();
   options.stop = &stop;

@@ -7,6 +7,7 @@
 
 #include "io/yaml_reader.hpp"
 #include "scole/core/error.hpp"
+#include "scole/io/hdf5_results.hpp"
 #include "scole/io/json.hpp"
 #include "scole/sim/modal_job.hpp"
 
@@ -78,11 +79,25 @@ JobOutput RunJob(const Scenario& scenario, const ProgressFn& progress, const std
   return o;
 }
 
-io::Json InputErrorJson(const InputError& e) {
+/// error.json's common part (docs/results.md).
+io::Json ErrorJson(RunStatus s, const std::string& message) {
   io::Json j = io::Json::Object();
-  j["status"] = ToString(RunStatus::kInputError);
-  j["exit_code"] = 1;
-  j["message"] = e.what();
+  j["status"] = ToString(s);
+  j["exit_code"] = ExitCode(s);
+  j["message"] = message;
+  return j;
+}
+
+/// results.h5: the job's CSV tables and its summary.
+std::string Hdf5Of(const JobOutput& job) {
+  std::vector<std::pair<std::string, std::string>> tables;
+  for (const auto& [name, text] : job.files)
+    if (name.size() > 4 && name.compare(name.size() - 4, 4, ".csv") == 0) tables.emplace_back(name, text);
+  return io::Hdf5ResultsImage(job.summary, tables);
+}
+
+io::Json InputErrorJson(const InputError& e) {
+  io::Json j = ErrorJson(RunStatus::kInputError, e.what());
   j["file"] = e.where().file;
   if (e.where().line > 0) j["line"] = e.where().line;
   if (e.where().column > 0) j["column"] = e.where().column;
@@ -91,10 +106,7 @@ io::Json InputErrorJson(const InputError& e) {
 }
 
 io::Json NumericalErrorJson(const NumericalError& e) {
-  io::Json j = io::Json::Object();
-  j["status"] = ToString(RunStatus::kNumericalFailure);
-  j["exit_code"] = 2;
-  j["message"] = e.what();
+  io::Json j = ErrorJson(RunStatus::kNumericalFailure, e.what());
   j["solver_flag"] = e.flag();
   j["last_good_time"] = e.last_good_time();  // null when there is no time axis (NaN)
   return j;
@@ -133,6 +145,7 @@ RunOutcome RunCase(const RunRequest& q) {
       io::AtomicOutputs out(q.out_dir);
       for (auto& [name, text] : job.files) out.Add(name, std::move(text));
       if (q.write_config) out.Add("config.yaml", o.config_text);
+      if (q.hdf5) out.Add("results.h5", Hdf5Of(job));
       out.Commit();
       std::error_code ec;
       std::filesystem::remove(std::filesystem::path(q.out_dir) / "error.json", ec);

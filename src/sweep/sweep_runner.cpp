@@ -101,6 +101,7 @@ struct Runner {
     q.overrides = c.overrides;
     q.out_dir = dir.string();
     q.write_config = true;
+    q.hdf5 = options.hdf5;
     q.stop = options.stop;
     std::unique_lock<std::mutex> lock(pictures, std::defer_lock);
     if (spec.pictures) lock.lock();
@@ -124,6 +125,10 @@ std::string CsvCell(const std::string& s) {
 }  // namespace
 
 std::vector<CaseResult> RunSweepCases(const SweepSpec& spec, const SweepOptions& options) {
+  if (options.rank == 0) {  // an earlier run's table would describe other results
+    std::error_code ec;
+    fs::remove(fs::path(options.out_dir) / "sweep.csv", ec);
+  }
   std::vector<const SweepCase*> mine;
   for (const auto& c : spec.cases)
     if (c.id % options.ranks == options.rank) mine.push_back(&c);
@@ -155,25 +160,33 @@ std::vector<CaseResult> RunSweepCases(const SweepSpec& spec, const SweepOptions&
 }
 
 std::string SweepTable(const SweepSpec& spec, const std::vector<CaseResult>& results) {
-  std::string t = "case";
-  for (const auto& k : spec.parameter_keys) t += "," + CsvCell(k);
-  t += ",status";
-  for (const auto& k : spec.report) t += "," + CsvCell(k);
-  t += ",message,wall_time [s]\n";
+  std::string t;
+  auto cell = [&t](const std::string& text) {  // appends ",text" (+= avoids GCC 12's -Wrestrict false alarm)
+    t += ',';
+    t += CsvCell(text);
+  };
+  t += "case";
+  for (const auto& k : spec.parameter_keys) cell(k);
+  cell("status");
+  for (const auto& k : spec.report) cell(k);
+  cell("message");
+  cell("wall_time [s]");
+  t += '\n';
   for (const auto& r : results) {
     t += CaseDirName(r.id);
     for (const auto& k : spec.parameter_keys) {
       std::string v;
       for (const auto& o : spec.cases[static_cast<std::size_t>(r.id)].overrides)
         if (o.key == k) v = o.value;
-      t += "," + CsvCell(v);
+      cell(v);
     }
-    t += ",";
-    t += sim::ToString(r.status);
-    for (const auto& v : r.values) t += "," + CsvCell(v);
+    cell(sim::ToString(r.status));
+    for (const auto& v : r.values) cell(v);
+    cell(r.message);
     char time[32] = "";
     if (!r.resumed) std::snprintf(time, sizeof time, "%.4f", r.wall_time);
-    t += "," + CsvCell(r.message) + "," + time + "\n";
+    cell(time);
+    t += '\n';
   }
   return t;
 }

@@ -172,3 +172,12 @@ if(SCOLE_HAVE_MPI AND MPIEXEC_EXECUTABLE)
 else()
   message(STATUS "tests/cli: no MPI: cli_sweep_mpi is not built")
 endif()
+
+# --hdf5: results.h5 beside the CSVs (its content: tests/io/hdf5_test.cpp).
+if(SCOLE_HAVE_HDF5)
+  add_test(NAME cli_hdf5
+           COMMAND ${cli_python} ${cli_dir}/check_hdf5.py ${sim} ${cli_work}/hdf5
+                   ${PROJECT_SOURCE_DIR}/data/configs/scole-roll30.yaml)
+  set_tests_properties(cli_hdf5 PROPERTIES LABELS "cli;hdf5" TIMEOUT 300)
+endif()
+cli_args(hdf5_without_o RC 1 ARGS "${space_config}|--hdf5" STDERR "--hdf5 needs -o DIR")

@@ -10,6 +10,8 @@ import shutil
 import subprocess
 import sys
 
+from cli_check import finish
+
 EXPECTED = {
     "input_error": (1, ["status", "exit_code", "message", "file", "config"]),
     "numerical_failure": (2, ["status", "exit_code", "message", "solver_flag", "last_good_time", "config"]),
@@ -39,11 +41,7 @@ def main(argv):
             problems.append(f"error.json status/exit_code {doc.get('status')}/{doc.get('exit_code')}")
         if doc.get("message", "") not in p.stderr:
             problems.append("error.json's message is not the one printed on stderr")
-    if problems:
-        print("\n".join(problems) + f"\n--- stderr:\n{p.stderr}")
-        return 1
-    shutil.rmtree(work, ignore_errors=True)
-    return 0
+    return finish(problems, work, f"--- stderr:\n{p.stderr}")
 
 
 if __name__ == "__main__":

@@ -10,6 +10,8 @@ import shutil
 import subprocess
 import sys
 
+from cli_check import finish
+
 # Keys that differ between the two runs by design: wall-clock timings and the files' names.
 IGNORED = {"scenario", "model.file", "simulation.wall_time_s", "simulation.setup_time_s",
            "simulation.integration_time_s"}
@@ -55,11 +57,8 @@ def main(argv):
         if docs[0].get(k) != docs[1].get(k):
             problems.append(f"summary.json '{k}': {docs[0].get(k)!r} != {docs[1].get(k)!r}")
     if problems:
-        print(f"{config}: the round trip through --print-config differs:\n" + "\n".join(problems))
-        print(f"--- printed config:\n{printed}")
-        return 1
-    shutil.rmtree(work, ignore_errors=True)
-    return 0
+        problems.insert(0, f"{config}: the round trip through --print-config differs:")
+    return finish(problems, work, f"--- printed config:\n{printed}")
 
 
 if __name__ == "__main__":

@@ -13,6 +13,8 @@ import subprocess
 import sys
 import time
 
+from cli_check import finish
+
 
 def all_files(top):
     found = []
@@ -54,11 +56,7 @@ def main(argv):
         lines = [l for l in stderr.splitlines() if re.match(r"run: +\d+ %", l)]
         if not lines or len(lines) > 11:
             problems.append(f"{len(lines)} progress lines on stderr, expected 1 to 11 (every 10 %)")
-    if problems:
-        print("\n".join(problems) + f"\n--- stderr:\n{stderr}")
-        return 1
-    shutil.rmtree(work, ignore_errors=True)
-    return 0
+    return finish(problems, work, f"--- stderr:\n{stderr}")
 
 
 if __name__ == "__main__":

@@ -15,6 +15,8 @@ import shutil
 import subprocess
 import sys
 
+from cli_check import finish
+
 TIMING = "wall_time [s]"
 
 
@@ -103,11 +105,7 @@ def main(argv):
         run([sim, "sweep", sweep, "-q", "-o", c])
         if without_timing(table(c)) != without_timing(rows):
             problems.append("a second run of the sweep gives another table")
-    if problems:
-        print("\n".join(problems))
-        return 1
-    shutil.rmtree(work, ignore_errors=True)
-    return 0
+    return finish(problems, work)
 
 
 if __name__ == "__main__":

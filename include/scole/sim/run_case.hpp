@@ -31,6 +31,7 @@ struct RunRequest {
   std::vector<io::ConfigOverride> overrides;  ///< --set, or a sweep case's parameters
   std::string out_dir;                        ///< empty: write nothing
   bool write_config = false;                  ///< also write DIR/config.yaml (sweep cases)
+  bool hdf5 = false;                          ///< also write DIR/results.h5 (io::Hdf5ResultsImage)
   ProgressFn progress;                        ///< may be empty
   /// Non-zero (a signal number): stop at the next output time, write nothing. May be null.
   const std::atomic<int>* stop = nullptr;

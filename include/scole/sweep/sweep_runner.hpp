@@ -25,6 +25,7 @@ struct CaseResult {
 struct SweepOptions {
   std::string out_dir;   ///< DIR: DIR/case-NNNN/, DIR/sweep.csv
   int jobs = 1;          ///< worker threads
+  bool hdf5 = false;     ///< each case also writes results.h5
   bool resume = false;   ///< skip cases whose summary.json exists and whose config.yaml matches
   int rank = 0;          ///< this process's share: the cases with id % ranks == rank
   int ranks = 1;
@@ -34,7 +35,7 @@ struct SweepOptions {
 };
 
 /// Runs this process's cases; returns their results in case order. Cases interrupted by a stop
-/// are left out.
+/// are left out. Rank 0 first removes an earlier DIR/sweep.csv.
 std::vector<CaseResult> RunSweepCases(const SweepSpec& spec, const SweepOptions& options);
 
 /// sweep.csv: a header, then one row per result in the given order.

@@ -1,0 +1,23 @@
+#pragma once
+/// @file hdf5_results.hpp
+/// The results of one run as a single HDF5 file (`scole-sim ... -o DIR --hdf5` ->
+/// DIR/results.h5, docs/results.md): each CSV table as a 2-D dataset of doubles with its
+/// column names, and summary.json's text. Optional: built when CMake finds HDF5.
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace scole::io {
+
+/// True when the program was built with HDF5.
+bool Hdf5Available();
+
+/// The bytes of an HDF5 file holding `/summary.json` (the JSON text, a string dataset) and,
+/// for each (name.csv, text) in `tables`, a dataset `/name` [rows x columns] of doubles (empty
+/// or non-numeric cells: NaN) with a string-list attribute `columns` (the CSV header). Built
+/// in memory (no file is touched). Throws NumericalError if HDF5 fails, InputError without
+/// HDF5 support.
+std::string Hdf5ResultsImage(const std::string& summary_json,
+                             const std::vector<std::pair<std::string, std::string>>& tables);
+
+}  // namespace scole::io
