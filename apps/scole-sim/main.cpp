@@ -197,12 +197,14 @@ int RunSweep(const std::vector<std::string>& args, int* argc, char*** argv) {
   const auto world = scole::sweep::Communicator::Create(argc, argv);
   const bool root = world->rank() == 0;
   scole::sweep::SweepSpec spec;
+  int loaded = 1;
   try {
     spec = scole::sweep::LoadSweep(a.file);
   } catch (const scole::InputError& e) {
-    if (root) std::cerr << "scole-sim: error: " << e.what() << "\n";
-    return 1;
+    std::cerr << "scole-sim: error: " << e.what() << "\n";  // every rank that cannot read it says so
+    loaded = 0;
   }
+  if (world->Min(loaded) == 0) return 1;  // all ranks stop together, none waits for another
   const std::atomic<int>& stop = scole::cli::InstallStopHandlers();
   scole::cli::ProgressBar bar(world->size() > 1 ? "sweep (rank 0)" : "sweep", root && !a.quiet);
   scole::sweep::SweepOptions options;
@@ -222,7 +224,7 @@ int RunSweep(const std::vector<std::string>& args, int* argc, char*** argv) {
   std::vector<scole::sweep::CaseResult> all;
   for (const auto& text : world->GatherToRoot(scole::sweep::EncodeResults(mine)))
     for (auto& r : scole::sweep::DecodeResults(text)) all.push_back(std::move(r));
-  const int stopped = world->Broadcast(stop.load());
+  const int stopped = world->Max(stop.load());
   if (!root) return stopped ? 128 + stopped : 0;
   std::sort(all.begin(), all.end(), [](const auto& x, const auto& y) { return x.id < y.id; });
   if (all.size() != spec.cases.size()) {

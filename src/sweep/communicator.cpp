@@ -18,7 +18,8 @@ class SingleProcess final : public Communicator {
   int rank() const override { return 0; }
   int size() const override { return 1; }
   std::vector<std::string> GatherToRoot(const std::string& mine) override { return {mine}; }
-  int Broadcast(int value_on_root) override { return value_on_root; }
+  int Min(int mine) override { return mine; }
+  int Max(int mine) override { return mine; }
 };
 
 #ifdef SCOLE_HAVE_MPI
@@ -54,12 +55,15 @@ class MpiWorld final : public Communicator {
     return out;
   }
 
-  int Broadcast(int value_on_root) override {
-    MPI_Bcast(&value_on_root, 1, MPI_INT, 0, MPI_COMM_WORLD);
-    return value_on_root;
-  }
+  int Min(int mine) override { return Reduce(mine, MPI_MIN); }
+  int Max(int mine) override { return Reduce(mine, MPI_MAX); }
 
  private:
+  static int Reduce(int mine, MPI_Op op) {
+    int all = mine;
+    MPI_Allreduce(&mine, &all, 1, MPI_INT, op, MPI_COMM_WORLD);
+    return all;
+  }
   int rank_ = 0, size_ = 1;
 };
 

@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <exception>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -137,10 +138,20 @@ std::vector<CaseResult> RunSweepCases(const SweepSpec& spec, const SweepOptions&
   std::atomic<std::size_t> next{0};
   std::mutex done_lock;
   int done = 0;
+  std::exception_ptr bug;  // the first unexpected exception of a worker, rethrown after the join
+  std::atomic<bool> failed{false};
   auto work = [&] {
     for (std::size_t i = next++; i < mine.size(); i = next++) {
-      if (options.stop && options.stop->load() != 0) return;
-      CaseResult r = runner.Run(*mine[i]);
+      if ((options.stop && options.stop->load() != 0) || failed) return;
+      CaseResult r;
+      try {
+        r = runner.Run(*mine[i]);
+      } catch (...) {
+        const std::lock_guard<std::mutex> g(done_lock);
+        if (!bug) bug = std::current_exception();
+        failed = true;
+        return;
+      }
       if (r.status == sim::RunStatus::kInterrupted) return;
       slots[i] = std::move(r);
       const std::lock_guard<std::mutex> g(done_lock);
@@ -153,6 +164,7 @@ std::vector<CaseResult> RunSweepCases(const SweepSpec& spec, const SweepOptions&
   for (int t = 1; t < threads; ++t) pool.emplace_back(work);
   work();
   for (auto& t : pool) t.join();
+  if (bug) std::rethrow_exception(bug);
   std::vector<CaseResult> results;
   for (auto& s : slots)
     if (s) results.push_back(std::move(*s));

@@ -168,7 +168,10 @@ if(SCOLE_HAVE_MPI AND MPIEXEC_EXECUTABLE)
            COMMAND ${cli_python} ${cli_dir}/check_sweep.py ${sim} ${cli_work}/sweep_mpi
                    ${PROJECT_SOURCE_DIR}/data/sweeps/roll30-mmax-actuation.yaml ok,ok,ok,input_error
                    --mpi ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2)
-  set_tests_properties(cli_sweep_mpi PROPERTIES LABELS "cli;sweep;mpi" TIMEOUT 300)
+  # OpenMPI never frees what MPI_Init allocates: LeakSanitizer (SCOLE_SANITIZE, .ci/run) would
+  # fail every rank at exit; the leak check stays on for everything else.
+  set_tests_properties(cli_sweep_mpi PROPERTIES LABELS "cli;sweep;mpi" TIMEOUT 300
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 else()
   message(STATUS "tests/cli: no MPI: cli_sweep_mpi is not built")
 endif()

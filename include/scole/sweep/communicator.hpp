@@ -19,8 +19,10 @@ class Communicator {
   virtual int size() const = 0;
   /// Every rank's text, in rank order, on rank 0; an empty list on the others.
   virtual std::vector<std::string> GatherToRoot(const std::string& mine) = 0;
-  /// Rank 0's value on every rank (e.g. whether the sweep file loaded).
-  virtual int Broadcast(int value_on_root) = 0;
+  /// The smallest and the largest of the ranks' values, on every rank (did every rank load the
+  /// sweep file; did any rank get a stop signal).
+  virtual int Min(int mine) = 0;
+  virtual int Max(int mine) = 0;
 };
 
 /// True when the program was built with MPI support.
