@@ -197,14 +197,18 @@ int RunSweep(const std::vector<std::string>& args, int* argc, char*** argv) {
   const auto world = scole::sweep::Communicator::Create(argc, argv);
   const bool root = world->rank() == 0;
   scole::sweep::SweepSpec spec;
-  int loaded = 1;
+  std::string error;
   try {
     spec = scole::sweep::LoadSweep(a.file);
   } catch (const scole::InputError& e) {
-    std::cerr << "scole-sim: error: " << e.what() << "\n";  // every rank that cannot read it says so
-    loaded = 0;
+    error = e.what();
   }
-  if (world->Min(loaded) == 0) return 1;  // all ranks stop together, none waits for another
+  // Rank 0 says what is wrong; another rank only when the file loads on rank 0 but not there.
+  const bool root_loaded = world->Max(root && error.empty()) == 1;
+  if (root && !error.empty()) std::cerr << "scole-sim: error: " << error << "\n";
+  if (!root && !error.empty() && root_loaded)
+    std::cerr << "scole-sim (rank " << world->rank() << "): error: " << error << "\n";
+  if (world->Min(error.empty()) == 0) return 1;  // all ranks stop together, none waits for another
   const std::atomic<int>& stop = scole::cli::InstallStopHandlers();
   scole::cli::ProgressBar bar(world->size() > 1 ? "sweep (rank 0)" : "sweep", root && !a.quiet);
   scole::sweep::SweepOptions options;

@@ -126,6 +126,14 @@ cli_args(sweep_without_o RC 1 ARGS "sweep|${PROJECT_SOURCE_DIR}/data/sweeps/roll
 cli_args(sweep_bad_jobs RC 1 ARGS "sweep|x.yaml|-j|0|-o|@WORK@" STDERR "-j needs a number of jobs")
 cli_args(sweep_file_missing RC 1 ARGS "sweep|@WORK@/none.yaml|-o|@WORK@/out" STDERR "none\\.yaml: cannot open file")
 
+cli_args(hdf5_without_o RC 1 ARGS "${space_config}|--hdf5" STDERR "--hdf5 needs -o DIR")
+
+# The checks below are Python scripts (tests/cli/check_*.py).
+if(NOT cli_python)
+  message(STATUS "tests/cli: python3 not found; the --print-config, error.json, signal, sweep and HDF5 tests are not built")
+  return()
+endif()
+
 # The printed config, run again, gives the same summary.json (timings and file names apart).
 foreach(config data/configs/scole-roll30.yaml data/configs/scole-lab.yaml data/configs/scole-roll30-table.yaml
                data/configs/free-tumble.yaml data/configs/scole-lab-slew.yaml tests/cli/data/hanging-si-lab.yaml)
@@ -183,4 +191,3 @@ if(SCOLE_HAVE_HDF5)
                    ${PROJECT_SOURCE_DIR}/data/configs/scole-roll30.yaml)
   set_tests_properties(cli_hdf5 PROPERTIES LABELS "cli;hdf5" TIMEOUT 300)
 endif()
-cli_args(hdf5_without_o RC 1 ARGS "${space_config}|--hdf5" STDERR "--hdf5 needs -o DIR")
