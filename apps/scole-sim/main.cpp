@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -23,7 +24,7 @@
 namespace {
 
 constexpr const char* kUsage = R"(usage: scole-sim CONFIG.yaml [-o DIR] [--hdf5] [--set KEY.PATH=VALUE ...] [--print-config] [--quiet]
-       scole-sim sweep SWEEP.yaml -o DIR [-j N] [--resume] [--hdf5] [--quiet]
+       scole-sim sweep SWEEP.yaml [-o DIR] [-j N] [--resume] [--hdf5] [--quiet]
        scole-sim --help | --version
 
 Runs the scenario in CONFIG.yaml (docs/config.md): without a 'simulation' section, the mass
@@ -41,8 +42,8 @@ values; with one, the maneuver and the equations of motion integrated with CVODE
   --version       the program's version
 
 sweep: runs every case of SWEEP.yaml (base scenario + parameters, docs/config.md) in
-DIR/case-NNNN/ and writes the table DIR/sweep.csv; failing cases are recorded, the sweep
-goes on. Under 'mpiexec -n N' the cases are spread over the ranks.
+DIR/case-NNNN/ (default DIR: out/<SWEEP's name>) and writes the table DIR/sweep.csv; failing
+cases are recorded, the sweep goes on. Under 'mpiexec -n N' the cases are spread over the ranks.
   -j N            cases at a time on this machine (threads; default 1)
   --resume        skip cases whose summary.json exists and whose config.yaml is unchanged
 
@@ -124,7 +125,8 @@ std::optional<int> ParseArgs(const std::vector<std::string>& args, bool sweep, A
     std::cerr << kUsage;
     return 1;
   }
-  if (sweep && a.out_dir.empty()) return Usage("sweep needs -o DIR");
+  if (sweep && a.out_dir.empty())  // out/<the sweep file's name>
+    a.out_dir = (std::filesystem::path("out") / std::filesystem::path(a.file).stem()).string();
   if (a.hdf5 && a.out_dir.empty()) return Usage("--hdf5 needs -o DIR");
   if (a.hdf5 && !scole::io::Hdf5Available())
     return Usage("--hdf5: this scole-sim was built without HDF5 (install libhdf5-dev, configure again)");

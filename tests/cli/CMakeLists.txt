@@ -103,7 +103,7 @@ cli_args(validity_warning_roll180 RC 0 ARGS "${PROJECT_SOURCE_DIR}/data/configs/
          STDOUT "warning: the elastic motion leaves the small-motion range")
 
 # --- --set, --print-config, error.json, signals, sweeps (issue 5) -----------------------------
-cli_args(help_sweep RC 0 ARGS --help STDOUT "scole-sim sweep SWEEP\\.yaml -o DIR \\[-j N\\] \\[--resume\\]")
+cli_args(help_sweep RC 0 ARGS --help STDOUT "scole-sim sweep SWEEP\\.yaml \\[-o DIR\\] \\[-j N\\] \\[--resume\\]")
 cli_args(set_ok RC 0 ARGS "${space_config}|--set|modes.count=7|--set|modes.preload=false|--print-config"
          STDOUT "modes:\n  count: 7\n  preload: false")
 cli_args(set_creates_map RC 0 ARGS "${PROJECT_SOURCE_DIR}/data/configs/scole-roll30.yaml|--set|simulation.initial.mode_amplitude=0.5|--print-config"
@@ -122,7 +122,7 @@ cli_args(set_bad_index RC 1 ARGS "${PROJECT_SOURCE_DIR}/data/configs/scole-roll3
          STDERR "key 'maneuver.table\\[9\\]\\[1\\]': list index out of range")
 cli_args(set_missing RC 1 ARGS "${space_config}|--set" STDERR "--set needs KEY.PATH=VALUE")
 cli_args(print_config_bad RC 1 ARGS "${bad_config}|--print-config" STDERR "key 'modes.count': out of range")
-cli_args(sweep_without_o RC 1 ARGS "sweep|${PROJECT_SOURCE_DIR}/data/sweeps/roll30-mmax-actuation.yaml" STDERR "sweep needs -o DIR")
+cli_args(sweep_without_file RC 1 ARGS "sweep|-j|2" STDERR "sweep needs a sweep file")
 cli_args(sweep_bad_jobs RC 1 ARGS "sweep|x.yaml|-j|0|-o|@WORK@" STDERR "-j needs a number of jobs")
 cli_args(sweep_file_missing RC 1 ARGS "sweep|@WORK@/none.yaml|-o|@WORK@/out" STDERR "none\\.yaml: cannot open file")
 

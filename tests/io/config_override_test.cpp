@@ -1,0 +1,89 @@
+// io::ConfigOverride (--set, sweep cases): parsing `key.path=value`, applying it to the YAML
+// tree before the strict parse, and errors that name the override instead of a file line.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "io_test_util.hpp"
+#include "scole/core/error.hpp"
+#include "scole/io/config_override.hpp"
+#include "scole/sim/scenario.hpp"
+
+namespace scole::io {
+namespace {
+
+/// The message of the InputError `f` throws ("" if none).
+template <class F>
+std::string ErrorOf(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(io_ConfigOverride, SplitsAtTheFirstEquals) {
+  const ConfigOverride o = ParseSetArgument("maneuver.about=a=b");
+  EXPECT_EQ(o.key, "maneuver.about");
+  EXPECT_EQ(o.value, "a=b");
+  EXPECT_EQ(o.origin.file, "--set maneuver.about=a=b");
+  EXPECT_EQ(o.origin.line, 0);
+  EXPECT_EQ(ParseSetArgument("maneuver.table[2][1]=14").key, "maneuver.table[2][1]");
+  EXPECT_EQ(ParseSetArgument("maneuver.axis=[0, 1, 0]").value, "[0, 1, 0]");
+}
+
+TEST(io_ConfigOverride, MalformedArgumentsNameSet) {
+  for (const char* bad : {"a.", ".a", "a..b", "a[", "a[x]", "[0]=1", "a[0=1", "=1", "a b=1"}) {
+    const std::string arg = std::string(bad).find('=') == std::string::npos ? std::string(bad) + "=1" : bad;
+    EXPECT_EQ(ErrorOf([&] { ParseSetArgument(arg); }).rfind("--set " + arg + ": ", 0), 0u) << arg;
+  }
+  EXPECT_NE(ErrorOf([] { ParseSetArgument("modes.count"); }).find("expected key.path=value"), std::string::npos);
+  EXPECT_NE(ErrorOf([] { ParseSetArgument("modes.count="); }).find("empty value"), std::string::npos);
+  EXPECT_NE(ErrorOf([] { ParseSetArgument("modes.count=[1"); }).find("not valid YAML"), std::string::npos);
+}
+
+class io_ScenarioOverride : public test::ScratchDir {
+ protected:
+  std::string Scenario() const { return test::SourcePath("data/configs/scole-roll30-table.yaml"); }
+  std::string ErrorWith(const std::vector<std::string>& sets) const {
+    std::vector<ConfigOverride> o;
+    for (const auto& s : sets) o.push_back(ParseSetArgument(s));
+    return ErrorOf([&] { sim::LoadScenario(Scenario(), o); });
+  }
+};
+
+TEST_F(io_ScenarioOverride, ValuesReachTheScenario) {
+  const sim::Scenario s = sim::LoadScenario(
+      Scenario(), {ParseSetArgument("maneuver.table[4][1]=60"), ParseSetArgument("simulation.solver.rtol=1e-6"),
+                   ParseSetArgument("simulation.initial.mode_amplitude=0.5"), ParseSetArgument("modes.count=9"),
+                   ParseSetArgument("modes.count=10")});  // the last of a key wins
+  constexpr double kDeg = 3.14159265358979323846 / 180;
+  EXPECT_EQ(s.maneuver.table_angle.back(), 60 * kDeg);
+  EXPECT_EQ(s.simulation->rtol, 1e-6);
+  EXPECT_EQ(s.simulation->initial_mode_amplitude, 0.5);  // the `initial` map was created
+  EXPECT_EQ(s.modes.count, 10);
+}
+
+TEST_F(io_ScenarioOverride, ErrorsAtOrBelowTheKeyNameTheOverride) {
+  EXPECT_EQ(ErrorWith({"simulation.solver={rtol: 2}"}).rfind(
+                "--set simulation.solver={rtol: 2}: key 'simulation.solver.rtol': out of range", 0), 0u);
+  EXPECT_EQ(ErrorWith({"maneuver.tabel=1"}).rfind("--set maneuver.tabel=1: key 'maneuver.tabel': unknown key", 0), 0u);
+  EXPECT_NE(ErrorWith({"maneuver.table[7][0]=1"}).find("list index out of range (got '7'; allowed: 0 to 4)"),
+            std::string::npos);
+  EXPECT_NE(ErrorWith({"model.x=1"}).find("'model' is not a map"), std::string::npos);
+  EXPECT_NE(ErrorWith({"maneuver.table[0]=1"}).find("--set maneuver.table[0]=1: key 'maneuver.table[0]': expected a list"),
+            std::string::npos);
+}
+
+TEST_F(io_ScenarioOverride, OtherKeysKeepTheirFileLocation) {
+  // The override is fine; the file's own mistake (made by a second override of another key
+  // would name that one) is reported at its line.
+  const std::string file = Write("bad.yaml", "model: " + test::SourcePath("data/models/scole.yaml") +
+                                                 "\nenvironment: {type: spcae}\nmodes: {count: 4}\n");
+  const std::string e = ErrorOf([&] { sim::LoadScenario(file, {ParseSetArgument("modes.count=5")}); });
+  EXPECT_NE(e.find("bad.yaml:2:21: key 'environment.type': not an allowed value"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace scole::io
