@@ -224,7 +224,13 @@ int RunSweep(const std::vector<std::string>& args, int* argc, char*** argv) {
   options.on_case_done = [&bar](int done, int total) {
     bar.Update(static_cast<double>(done) / total, Format("%.0f of %.0f cases", done, total));
   };
-  const auto mine = scole::sweep::RunSweepCases(spec, options);
+  std::vector<scole::sweep::CaseResult> mine;
+  try {
+    mine = scole::sweep::RunSweepCases(spec, options);
+  } catch (const std::exception& e) {
+    std::cerr << "scole-sim: internal error (rank " << world->rank() << "): " << e.what() << "\n";
+    world->Abort(3);
+  }
   bar.Finish();
   // Every rank takes part in the gather, interrupted or not; rank 0 writes the table.
   std::vector<scole::sweep::CaseResult> all;

@@ -20,6 +20,7 @@ class SingleProcess final : public Communicator {
   std::vector<std::string> GatherToRoot(const std::string& mine) override { return {mine}; }
   int Min(int mine) override { return mine; }
   int Max(int mine) override { return mine; }
+  [[noreturn]] void Abort(int code) override { std::exit(code); }
 };
 
 #ifdef SCOLE_HAVE_MPI
@@ -57,6 +58,10 @@ class MpiWorld final : public Communicator {
 
   int Min(int mine) override { return Reduce(mine, MPI_MIN); }
   int Max(int mine) override { return Reduce(mine, MPI_MAX); }
+  [[noreturn]] void Abort(int code) override {
+    MPI_Abort(MPI_COMM_WORLD, code);
+    std::exit(code);  // MPI_Abort does not return; this tells the compiler so
+  }
 
  private:
   static int Reduce(int mine, MPI_Op op) {

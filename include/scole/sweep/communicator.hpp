@@ -23,6 +23,9 @@ class Communicator {
   /// sweep file; did any rank get a stop signal).
   virtual int Min(int mine) = 0;
   virtual int Max(int mine) = 0;
+  /// Ends every rank at once with `code` (after a bug on this rank: the others would wait for
+  /// it in the next collective call).
+  [[noreturn]] virtual void Abort(int code) = 0;
 };
 
 /// True when the program was built with MPI support.
