@@ -63,10 +63,14 @@ YAML::Node ParseValue(const ConfigOverride& o) {
 std::string Prefix(const std::vector<PathStep>& steps, std::size_t n) {
   std::string s;
   for (std::size_t i = 0; i < n; ++i) {
-    if (const auto* name = std::get_if<std::string>(&steps[i]))
-      s += (s.empty() ? "" : ".") + *name;
-    else
-      s += "[" + std::to_string(std::get<std::size_t>(steps[i])) + "]";
+    if (const auto* name = std::get_if<std::string>(&steps[i])) {
+      if (!s.empty()) s += '.';
+      s += *name;
+    } else {
+      s += '[';
+      s += std::to_string(std::get<std::size_t>(steps[i]));
+      s += ']';
+    }
   }
   return s;
 }

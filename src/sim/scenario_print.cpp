@@ -2,11 +2,11 @@
 // run uses, defaults filled in, readable back by LoadScenario to the same Scenario. One
 // function per top-level section; a new section is one more function in kSections.
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <string>
 
+#include "scole/core/shortest_text.hpp"
 #include "scole/sim/scenario.hpp"
 
 namespace scole::sim {
@@ -15,12 +15,8 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180;  // as in scenario_file.cpp
 
-/// Shortest text that reads back to exactly `v`.
-std::string Num(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+/// A number in the printed config (reads back to exactly the same double).
+std::string Num(double v) { return ShortestText(v); }
 
 /// Degrees that the reader (which multiplies by kDeg) turns back into exactly `rad`: the
 /// shortest of the few doubles next to rad / kDeg that do.
@@ -38,7 +34,18 @@ std::string Degrees(double rad) {
 
 std::string Bool(bool b) { return b ? "true" : "false"; }
 
-std::string Vec3Text(const Vec3& v) { return "[" + Num(v.x()) + ", " + Num(v.y()) + ", " + Num(v.z()) + "]"; }
+/// A flow list, [a, b, c].
+std::string Flow(const std::vector<std::string>& items) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i) s += ", ";
+    s += items[i];
+  }
+  s += ']';
+  return s;
+}
+
+std::string Vec3Text(const Vec3& v) { return Flow({Num(v.x()), Num(v.y()), Num(v.z())}); }
 
 /// A string as a YAML scalar: plain when safe, else double-quoted.
 std::string Str(const std::string& s) {
@@ -71,9 +78,9 @@ class Writer {
 };
 
 std::string List(const std::vector<double>& v) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + Num(v[i]);
-  return s + "]";
+  std::vector<std::string> items;
+  for (double x : v) items.push_back(Num(x));
+  return Flow(items);
 }
 
 void PrintModel(const Scenario& s, Writer& w) { w.Key(0, "model", Str(AbsolutePath(s.model_file))); }
@@ -153,7 +160,7 @@ void PrintManeuver(const Scenario& s, Writer& w) {
   if (m.type == T::kTable) {
     w.Map(1, "table");
     for (std::size_t i = 0; i < m.table_time.size(); ++i)
-      w.Item(2, "[" + Num(m.table_time[i]) + ", " + Degrees(m.table_angle[i]) + "]");
+      w.Item(2, Flow({Num(m.table_time[i]), Degrees(m.table_angle[i])}));
   } else {
     w.Key(1, "angle_deg", Degrees(m.angle));
   }

@@ -1,10 +1,10 @@
 // Reading a sweep file and expanding it into cases (docs/config.md, "Sweeps").
-#include <charconv>
 #include <cstdio>
 #include <cstdint>
 #include <random>
 
 #include "io/yaml_reader.hpp"
+#include "scole/core/shortest_text.hpp"
 #include "scole/sweep/sweep_spec.hpp"
 
 namespace scole::sweep {
@@ -25,11 +25,6 @@ struct Parameter {
   bool uniform = false;
 };
 
-std::string Num(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 /// The YAML text of a value node (flow style: 20, nonlinear, [0, 1, 0]).
 std::string YamlText(const YAML::Node& n) {
@@ -74,7 +69,7 @@ Parameter ReadParameter(const YamlReader& r) {
   p.uniform = true;
   p.lo = u.At(0).AsDouble();
   p.hi = u.At(1).AsDouble();
-  if (!(p.lo < p.hi)) u.Fail("empty interval", Num(p.lo) + ", " + Num(p.hi), "lo < hi");
+  if (!(p.lo < p.hi)) u.Fail("empty interval", ShortestText(p.lo) + ", " + ShortestText(p.hi), "lo < hi");
   p.uniform_at = u.where();
   return p;
 }
@@ -110,7 +105,7 @@ void ExpandGrid(SweepSpec& s, const std::vector<Parameter>& params, int samples,
       std::size_t stride = grid;
       for (const auto& p : params) {
         if (p.uniform) {
-          c.overrides.push_back({p.key, Num(Draw(g, p.lo, p.hi)), p.uniform_at});
+          c.overrides.push_back({p.key, ShortestText(Draw(g, p.lo, p.hi)), p.uniform_at});
           continue;
         }
         stride /= p.values.size();
