@@ -253,6 +253,8 @@ int RunSweep(const std::vector<std::string>& args, int* argc, char*** argv) {
     std::cerr << "scole-sim: error: " << e.what() << "\n";
     return 1;
   }
+  for (const auto& k : scole::sweep::MissingReportKeys(spec, all))
+    std::cerr << "scole-sim: warning: report key '" << k << "' is in no case's summary.json (docs/results.md)\n";
   if (!a.quiet)
     std::cout << "sweep: " << spec.cases.size() << " cases: " << Tally(all) << "; table " << a.out_dir
               << "/sweep.csv\n";

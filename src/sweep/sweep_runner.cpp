@@ -203,6 +203,20 @@ std::string SweepTable(const SweepSpec& spec, const std::vector<CaseResult>& res
   return t;
 }
 
+std::vector<std::string> MissingReportKeys(const SweepSpec& spec, const std::vector<CaseResult>& results) {
+  std::vector<std::string> missing;
+  for (std::size_t k = 0; k < spec.report.size(); ++k) {
+    bool any_ok = false, found = false;
+    for (const auto& r : results)
+      if (r.status == sim::RunStatus::kOk) {
+        any_ok = true;
+        found = found || (k < r.values.size() && !r.values[k].empty());
+      }
+    if (any_ok && !found) missing.push_back(spec.report[k]);
+  }
+  return missing;
+}
+
 namespace {
 constexpr char kSep = '\x1f';  // between fields of an encoded result
 

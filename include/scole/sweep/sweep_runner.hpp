@@ -41,6 +41,9 @@ std::vector<CaseResult> RunSweepCases(const SweepSpec& spec, const SweepOptions&
 /// sweep.csv: a header, then one row per result in the given order.
 std::string SweepTable(const SweepSpec& spec, const std::vector<CaseResult>& results);
 
+/// The report keys that no successful case's summary.json has (a misspelt key, most likely).
+std::vector<std::string> MissingReportKeys(const SweepSpec& spec, const std::vector<CaseResult>& results);
+
 /// Results as one line of text each, to send between MPI ranks; Decode(Encode(r)) == r.
 std::string EncodeResults(const std::vector<CaseResult>& results);
 std::vector<CaseResult> DecodeResults(const std::string& text);
