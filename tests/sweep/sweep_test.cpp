@@ -164,5 +164,16 @@ TEST(sweep_Results, TableQuotesFieldsWithCommas) {
             "case-0000,\"[1, 2]\",input_error,,\"bad, very \"\"bad\"\"\",0.5000\n");
 }
 
+TEST(sweep_Results, ReportKeysNoSuccessfulCaseHasAreMissing) {
+  SweepSpec s;
+  s.report = {"energy.final", "enrgy.final", "maneuver.final_time"};
+  CaseResult ok, failed;
+  ok.values = {"0.5", "", ""};
+  failed.status = sim::RunStatus::kNumericalFailure;
+  failed.values = {"", "", ""};
+  EXPECT_EQ(MissingReportKeys(s, {ok, failed}), (std::vector<std::string>{"enrgy.final", "maneuver.final_time"}));
+  EXPECT_TRUE(MissingReportKeys(s, {failed}).empty());  // nothing to judge by
+}
+
 }  // namespace
 }  // namespace scole::sweep
