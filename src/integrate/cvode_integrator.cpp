@@ -8,10 +8,22 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
 #include "scole/core/error.hpp"
 
 namespace scole::integrate {
+
+namespace {
+/// CVODE's name of a return flag. CVodeGetReturnFlagName mallocs the string; the caller frees it.
+std::string FlagName(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);
+  std::string s = name ? name : "?";
+  std::free(name);
+  return s;
+}
+}  // namespace
 
 void CvodeOptions::Validate() const {
   auto bad = [](const char* key, double v, const char* allowed) {
@@ -137,7 +149,7 @@ struct CvodeIntegrator::Impl {
   }
   void Check(int flag, const char* what) {
     if (flag < 0)
-      throw NumericalError(std::string(what) + " failed: " + last_message, CVodeGetReturnFlagName(flag));
+      throw NumericalError(std::string(what) + " failed: " + last_message, FlagName(flag));
   }
 };
 
@@ -159,7 +171,7 @@ IntegrationResult CvodeIntegrator::Integrate(double t0, const Vec& y0, const std
     const int flag = CVode(m.mem, tout, m.y, &t, CV_NORMAL);
     if (flag < 0) {
       r.ok = false;
-      r.flag = CVodeGetReturnFlagName(flag);
+      r.flag = FlagName(flag);
       r.message = m.last_message;
       sunrealtype tcur = t;
       CVodeGetCurrentTime(m.mem, &tcur);
