@@ -143,9 +143,9 @@ RunOutcome RunCase(const RunRequest& q) {
     JobOutput job = RunJob(scenario, q.progress, q.stop);
     if (!q.out_dir.empty()) {
       io::AtomicOutputs out(q.out_dir);
+      if (q.hdf5) out.Add("results.h5", Hdf5Of(job));  // before the tables are moved out of `job`
       for (auto& [name, text] : job.files) out.Add(name, std::move(text));
       if (q.write_config) out.Add("config.yaml", o.config_text);
-      if (q.hdf5) out.Add("results.h5", Hdf5Of(job));
       out.Commit();
       std::error_code ec;
       std::filesystem::remove(std::filesystem::path(q.out_dir) / "error.json", ec);

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""--hdf5: the run writes DIR/results.h5 (an HDF5 file, by its signature) beside the usual
-results, and nothing else; a sweep with --hdf5 gives each case one.
+"""--hdf5: the run writes DIR/results.h5 (an HDF5 file, by its signature, holding the history's
+column names, the summary's text and room for the history's numbers) beside the usual results,
+and nothing else.
 
 usage: check_hdf5.py SCOLE_SIM WORK CONFIG
 """
@@ -23,8 +24,18 @@ def main(argv):
     files = sorted(os.listdir(out)) if os.path.isdir(out) else []
     if files != ["history.csv", "results.h5", "summary.json"]:
         problems.append(f"{out} holds {files}")
-    elif open(os.path.join(out, "results.h5"), "rb").read(8) != SIGNATURE:
-        problems.append("results.h5 is not an HDF5 file")
+    else:
+        data = open(os.path.join(out, "results.h5"), "rb").read()
+        rows = sum(1 for _ in open(os.path.join(out, "history.csv"), encoding="utf-8")) - 1
+        if data[:8] != SIGNATURE:
+            problems.append("results.h5 is not an HDF5 file")
+        # The history's column names and the summary's text are in the file as they are; the
+        # table's numbers take 8 bytes each (tests/io/hdf5_test.cpp reads them back).
+        for text in [b"time [s]", b"vibration energy", b'"energy": {']:
+            if text not in data:
+                problems.append(f"results.h5 does not hold {text!r}")
+        if len(data) < 8 * 5 * rows:
+            problems.append(f"results.h5 has {len(data)} bytes, fewer than the {rows} x 5 history numbers")
     return finish(problems, work, f"--- stderr:\n{p.stderr}")
 
 
