@@ -24,7 +24,7 @@
 namespace {
 
 constexpr const char* kUsage = R"(usage: scole-sim CONFIG.yaml [-o DIR] [--hdf5] [--set KEY.PATH=VALUE ...] [--print-config] [--quiet]
-       scole-sim sweep SWEEP.yaml [-o DIR] [-j N] [--resume] [--hdf5] [--quiet]
+       scole-sim sweep SWEEP.yaml [-o DIR] [-j N] [--resume] [--set KEY.PATH=VALUE ...] [--hdf5] [--quiet]
        scole-sim --help | --version
 
 Runs the scenario in CONFIG.yaml (docs/config.md): without a 'simulation' section, the mass
@@ -46,6 +46,7 @@ DIR/case-NNNN/ (default DIR: out/<SWEEP's name>) and writes the table DIR/sweep.
 cases are recorded, the sweep goes on. Under 'mpiexec -n N' the cases are spread over the ranks.
   -j N            cases at a time on this machine (threads; default 1)
   --resume        skip cases whose summary.json exists and whose config.yaml is unchanged
+  --set K=V       override a value of the base scenario in every case (before the case's own)
 
 exit codes: 0 ok, 1 bad input (file:line:column, key, value, what is allowed),
             2 numerical failure (solver flag and last good time), 128+N stopped by signal N
@@ -59,7 +60,7 @@ int Usage(const std::string& problem) {
 /// The command line of a run (CONFIG ...) or of a sweep (sweep SWEEP ...).
 struct Args {
   std::string file, out_dir;  ///< the scenario or sweep file; -o
-  std::vector<std::string> sets;  ///< run: --set
+  std::vector<std::string> sets;  ///< --set (a sweep: of the base, for every case)
   bool print_config = false;      ///< run
   int jobs = 1;                   ///< sweep: -j
   bool resume = false;            ///< sweep
@@ -97,11 +98,11 @@ std::optional<int> ParseArgs(const std::vector<std::string>& args, bool sweep, A
       a.quiet = true;
     } else if (s == "--hdf5") {
       a.hdf5 = true;
-    } else if (!sweep && s == "--set") {
+    } else if (s == "--set") {
       const auto v = Value(args, i);
       if (!v) return Usage("--set needs KEY.PATH=VALUE");
       a.sets.push_back(*v);
-    } else if (!sweep && s.rfind("--set=", 0) == 0) {
+    } else if (s.rfind("--set=", 0) == 0) {
       a.sets.push_back(s.substr(6));
     } else if (!sweep && s == "--print-config") {
       a.print_config = true;
@@ -202,6 +203,7 @@ int RunSweep(const std::vector<std::string>& args, int* argc, char*** argv) {
   std::string error;
   try {
     spec = scole::sweep::LoadSweep(a.file);
+    for (const auto& s : a.sets) spec.base_overrides.push_back(scole::io::ParseSetArgument(s));
   } catch (const scole::InputError& e) {
     error = e.what();
   }

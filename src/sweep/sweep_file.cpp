@@ -139,6 +139,12 @@ void ReadCases(SweepSpec& s, const YamlReader& r) {
 
 }  // namespace
 
+std::vector<ConfigOverride> CaseOverrides(const SweepSpec& spec, const SweepCase& c) {
+  std::vector<ConfigOverride> all = spec.base_overrides;
+  all.insert(all.end(), c.overrides.begin(), c.overrides.end());
+  return all;
+}
+
 std::string CaseDirName(int id) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "case-%04d", id);

@@ -89,7 +89,7 @@ struct Runner {
     r.id = c.id;
     const fs::path dir = fs::path(options.out_dir) / CaseDirName(c.id);
     if (options.resume) {
-      if (const auto summary = FinishedSummary(dir, sim::CaseConfigText(spec.base, c.overrides))) {
+      if (const auto summary = FinishedSummary(dir, sim::CaseConfigText(spec.base, CaseOverrides(spec, c)))) {
         r.resumed = true;
         r.values = ReportValues(*summary, spec.report);
         return r;
@@ -99,7 +99,7 @@ struct Runner {
     fs::remove_all(dir, ec);  // a case directory holds one run's results, never two runs' mixed
     sim::RunRequest q;
     q.config = spec.base;
-    q.overrides = c.overrides;
+    q.overrides = CaseOverrides(spec, c);
     q.out_dir = dir.string();
     q.write_config = true;
     q.hdf5 = options.hdf5;

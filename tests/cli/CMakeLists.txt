@@ -124,6 +124,13 @@ cli_args(set_missing RC 1 ARGS "${space_config}|--set" STDERR "--set needs KEY.P
 cli_args(print_config_bad RC 1 ARGS "${bad_config}|--print-config" STDERR "key 'modes.count': out of range")
 cli_args(sweep_without_file RC 1 ARGS "sweep|-j|2" STDERR "sweep needs a sweep file")
 cli_args(sweep_bad_jobs RC 1 ARGS "sweep|x.yaml|-j|0|-o|@WORK@" STDERR "-j needs a number of jobs")
+set(bundled_sweep ${PROJECT_SOURCE_DIR}/data/sweeps/roll30-mmax-actuation.yaml)
+cli_args(sweep_set_ok RC 0 ARGS "sweep|${bundled_sweep}|-j|2|-o|@WORK@/s|--set|simulation.output_step=0.05"
+         STDOUT "^sweep: 4 cases: 1 input_error, 3 ok; table ")
+cli_args(sweep_set_bad_key RC 0 ARGS "sweep|${bundled_sweep}|-o|@WORK@/s|--set|simulation.output_stp=0.05"
+         STDOUT "^sweep: 4 cases: 4 input_error; table ")
+cli_args(sweep_set_malformed RC 1 ARGS "sweep|${bundled_sweep}|-o|@WORK@/s|--set|simulation.output_stp"
+         STDERR "--set simulation.output_stp: expected key.path=value")
 cli_args(sweep_file_missing RC 1 ARGS "sweep|@WORK@/none.yaml|-o|@WORK@/out" STDERR "none\\.yaml: cannot open file")
 
 cli_args(hdf5_without_o RC 1 ARGS "${space_config}|--hdf5" STDERR "--hdf5 needs -o DIR")

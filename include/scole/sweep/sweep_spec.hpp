@@ -11,6 +11,7 @@
 namespace scole::sweep {
 
 /// One case: its number (case-0000 ...) and the values it sets, in the order of the columns.
+/// SweepSpec::CaseOverrides adds the sweep-wide ones.
 struct SweepCase {
   int id = 0;
   std::vector<io::ConfigOverride> overrides;
@@ -21,9 +22,14 @@ struct SweepSpec {
   std::string base;                         ///< the base scenario, resolved
   std::vector<std::string> parameter_keys;  ///< every key a case sets (table columns), in file order
   std::vector<SweepCase> cases;             ///< grid x samples first, then the explicit cases
+  /// Applied to the base in every case before the case's own values (`sweep --set`).
+  std::vector<io::ConfigOverride> base_overrides;
   std::vector<std::string> report;          ///< summary.json key paths (energy.final, ...)
   bool pictures = false;                    ///< the base or a case has an `output` section
 };
+
+/// Every override of case `c`: the sweep-wide ones (`--set`), then the case's own.
+std::vector<io::ConfigOverride> CaseOverrides(const SweepSpec& spec, const SweepCase& c);
 
 /// Reads and expands a sweep file. Throws InputError (file:line:column, key, value, allowed).
 SweepSpec LoadSweep(const std::string& path);
