@@ -71,9 +71,11 @@ std::vector<std::string> ReportValues(const std::string& summary_json, const std
   return v;
 }
 
-/// --resume: the case finished before with the same resolved config.
-std::optional<std::string> FinishedSummary(const fs::path& dir, const std::string& config_text) {
-  if (config_text.empty()) return std::nullopt;
+/// --resume: the case finished before with the same resolved config (and wrote results.h5 if
+/// this run asks for it).
+std::optional<std::string> FinishedSummary(const fs::path& dir, const std::string& config_text, bool hdf5) {
+  std::error_code ec;
+  if (config_text.empty() || (hdf5 && !fs::exists(dir / "results.h5", ec))) return std::nullopt;
   const auto config = ReadFile(dir / "config.yaml");
   if (!config || *config != config_text) return std::nullopt;
   return ReadFile(dir / "summary.json");
@@ -89,7 +91,7 @@ struct Runner {
     r.id = c.id;
     const fs::path dir = fs::path(options.out_dir) / CaseDirName(c.id);
     if (options.resume) {
-      if (const auto summary = FinishedSummary(dir, sim::CaseConfigText(spec.base, CaseOverrides(spec, c)))) {
+      if (const auto summary = FinishedSummary(dir, sim::CaseConfigText(spec.base, CaseOverrides(spec, c)), options.hdf5)) {
         r.resumed = true;
         r.values = ReportValues(*summary, spec.report);
         return r;
