@@ -22,3 +22,33 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)   # plsexit, plsabort:
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(Freetype REQUIRED)
 find_package(assimp 5.2 REQUIRED)
+# Threads (sweep worker pool).
+find_package(Threads REQUIRED)
+# OpenMPI (libopenmpi-dev, openmpi-bin): optional; with it `mpiexec -n N scole-sim sweep ...`
+# spreads a sweep's cases over the ranks. SCOLE_MPI=OFF builds without it.
+option(SCOLE_MPI "Build MPI support for sweeps if MPI is found" ON)
+set(SCOLE_HAVE_MPI OFF)
+if(SCOLE_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(SCOLE_HAVE_MPI ON)
+    message(STATUS "scole-sim: MPI ${MPI_CXX_VERSION} found: sweeps run across mpiexec ranks")
+  else()
+    message(STATUS "scole-sim: MPI not found: sweeps run on threads of one process only")
+  endif()
+else()
+  message(STATUS "scole-sim: SCOLE_MPI=OFF: sweeps run on threads of one process only")
+endif()
+# HDF5 (libhdf5-dev; serial, C API through the CXX component's target): optional
+# `--hdf5` output, one results.h5 per run. SCOLE_HDF5=OFF builds without it.
+option(SCOLE_HDF5 "Build the --hdf5 output if HDF5 is found" ON)
+set(SCOLE_HAVE_HDF5 OFF)
+if(SCOLE_HDF5)
+  find_package(HDF5 COMPONENTS CXX)
+  if(HDF5_FOUND AND TARGET HDF5::HDF5)
+    set(SCOLE_HAVE_HDF5 ON)
+    message(STATUS "scole-sim: HDF5 ${HDF5_VERSION} found: --hdf5 writes results.h5")
+  else()
+    message(STATUS "scole-sim: HDF5 not found: no --hdf5 output")
+  endif()
+endif()

@@ -270,8 +270,8 @@ ActuationConfig ReadActuation(const YamlReader& r, const Scenario& s) {
 
 }  // namespace
 
-Scenario LoadScenario(const std::string& path) {
-  const YamlReader root = YamlReader::Load(path);
+Scenario LoadScenario(const std::string& path, const std::vector<io::ConfigOverride>& overrides) {
+  const YamlReader root = YamlReader::Load(path, overrides);
   root.ExpectMap({"model", "environment", "modes", "reference", "simulation", "maneuver", "actuation", "output"});
   Scenario s;
   s.file = path;
@@ -480,6 +480,7 @@ Scenario LoadScenario(const std::string& path) {
   if (root.Has("reference")) {
     const YamlReader r = root["reference"];
     const std::string ref_file = io::detail::Resolve(path, r.AsString());
+    s.reference_file = ref_file;
     try {
       s.reference = LoadReference(ref_file, s.model, r);
     } catch (const InputError& e) {
