@@ -45,6 +45,8 @@ def check_case_dirs(out, rows, problems):
     for r in rows:
         files = sorted(os.listdir(os.path.join(out, r["case"])))
         want = ["config.yaml", "history.csv", "summary.json"] if r["status"] == "ok" else ["config.yaml", "error.json"]
+        if r["status"] == "ok" and "force-distribution.csv" in files:  # a free-space rotation (Fig. 7)
+            want = sorted(want + ["force-distribution.csv"])
         if files != want:
             problems.append(f"{r['case']} ({r['status']}) holds {files}, expected {want}")
     hidden = [f for f in os.listdir(out) if f.startswith(".")]
