@@ -142,9 +142,10 @@ void PrintSimulation(const Scenario& s, Writer& w) {
 }
 
 std::string AxisText(const Vec3& a) {
-  if (a == Vec3::UnitX()) return "x";
-  if (a == Vec3::UnitY()) return "y";
-  if (a == Vec3::UnitZ()) return "z";
+  for (int k = 0; k < 3; ++k) {
+    if (a == Vec3::Unit(k)) return std::string(1, "xyz"[k]);
+    if (a == -Vec3::Unit(k)) return std::string("-") + "xyz"[k];
+  }
   return Vec3Text(a);
 }
 
@@ -156,8 +157,11 @@ void PrintManeuver(const Scenario& s, Writer& w) {
   w.Key(1, "type", m.type == T::kNone ? "none" : m.type == T::kBangBang ? "bang_bang"
                    : m.type == T::kCycloid ? "cycloid" : "table");
   if (m.type == T::kNone) return;
+  if (m.translation) w.Key(1, "motion", "translation");
   w.Key(1, "axis", AxisText(m.axis));
-  if (m.type == T::kTable) {
+  if (m.translation) {
+    w.Key(1, "distance", Num(m.angle));
+  } else if (m.type == T::kTable) {
     w.Map(1, "table");
     for (std::size_t i = 0; i < m.table_time.size(); ++i)
       w.Item(2, Flow({Num(m.table_time[i]), Degrees(m.table_angle[i])}));
@@ -165,16 +169,84 @@ void PrintManeuver(const Scenario& s, Writer& w) {
     w.Key(1, "angle_deg", Degrees(m.angle));
   }
   if (m.type == T::kBangBang) {
-    w.Key(1, "max_moment", Num(m.max_moment));
+    w.Key(1, m.translation ? "max_force" : "max_moment", Num(m.max_moment));
     w.Key(1, "actuator_rate", Num(m.actuator_rate));
+    if (m.sample_period > 0) w.Key(1, "sample_period", Num(m.sample_period));
   }
   if (m.type == T::kCycloid) w.Key(1, "duration", Num(m.duration));
-  w.Key(1, "about", Str(m.about));
+  if (!m.translation) w.Key(1, "about", Str(m.about));
+}
+
+void PrintActuation(const Scenario& s, Writer& w) {
+  if (s.actuation.schemes.empty()) return;
+  w.Map(0, "actuation");
+  w.Map(1, "schemes");
+  for (const maneuver::SchemeSpec& sc : s.actuation.schemes) {
+    w.Item(2, "name: " + Str(sc.name));
+    w.Key(3, "type", maneuver::ToString(sc.type));
+    if (sc.type != maneuver::SchemeSpec::Type::kDiscrete) continue;
+    // The reader's six body actuators (shuttle_actuators: true) come first when present.
+    std::size_t first = 0;
+    if (sc.actuators.size() >= 6) {
+      bool six = true;
+      for (int k = 0; k < 6; ++k) {
+        const maneuver::Actuator& a = sc.actuators[k];
+        six = six && a.name == std::string(k < 3 ? "shuttle_f" : "shuttle_m") + "xyz"[k % 3] &&
+              (a.kind == maneuver::Actuator::Kind::kForce) == (k < 3) && a.direction == Vec3::Unit(k % 3) &&
+              a.point == Vec3::Zero();
+      }
+      if (six) first = 6;
+    }
+    w.Key(3, "shuttle_actuators", Bool(first == 6));
+    if (first == sc.actuators.size()) continue;
+    w.Map(3, "actuators");
+    for (std::size_t j = first; j < sc.actuators.size(); ++j) {
+      const maneuver::Actuator& a = sc.actuators[j];
+      const bool force = a.kind == maneuver::Actuator::Kind::kForce;
+      std::string item = "{name: " + Str(a.name) + ", " + (force ? "force: " : "moment: ") + AxisText(a.direction);
+      if (force) {  // the point by name (the reader resolves it)
+        std::string point;
+        for (const auto& p : s.model.points)
+          if (p.x == a.point) point = p.name;
+        item += ", point: " + Str(point);
+      }
+      w.Item(4, item + "}");
+    }
+  }
+}
+
+void PrintOutput(const Scenario& s, Writer& w) {
+  if (!s.pictures) return;
+  const PicturesConfig& o = *s.pictures;
+  w.Map(0, "output");
+  w.Key(1, "plots", Bool(o.plots));
+  w.Key(1, "paraview", Bool(o.paraview));
+  w.Key(1, "paraview_step", Num(o.paraview_step));
+  w.Map(1, "timelapse");
+  w.Key(2, "times", List(o.timelapse.times));
+  w.Key(2, "amplification", Num(o.timelapse.amplification));
+  w.Key(2, "view", AxisText(o.timelapse.view));
+  w.Key(2, "up", AxisText(o.timelapse.up));
+  w.Key(2, "width", std::to_string(o.timelapse.width));
+  w.Key(2, "height", std::to_string(o.timelapse.height));
+  w.Map(1, "frames");
+  w.Key(2, "times", List(o.frames.times));
+  w.Key(2, "amplification", Num(o.frames.amplification));
+  w.Key(2, "width", std::to_string(o.frames.width));
+  w.Key(2, "height", std::to_string(o.frames.height));
+  w.Map(1, "modes");
+  w.Key(2, "count", std::to_string(o.modes.count));
+  w.Key(2, "amplification", Num(o.modes.amplification));
+  w.Key(2, "view", AxisText(o.modes.view));
+  w.Key(2, "up", AxisText(o.modes.up));
+  w.Key(2, "width", std::to_string(o.modes.width));
+  w.Key(2, "height", std::to_string(o.modes.height));
+  w.Key(2, "frames", Bool(o.modes.frames));
 }
 
 using SectionPrinter = void (*)(const Scenario&, Writer&);
-constexpr SectionPrinter kSections[] = {PrintModel, PrintEnvironment, PrintModes, PrintReference,
-                                        PrintSimulation, PrintManeuver};
+constexpr SectionPrinter kSections[] = {PrintModel, PrintEnvironment, PrintModes,      PrintReference,
+                                        PrintSimulation, PrintManeuver,   PrintActuation, PrintOutput};
 
 }  // namespace
 

@@ -151,7 +151,9 @@ endif()
 
 # The printed config, run again, gives the same summary.json (timings and file names apart).
 foreach(config data/configs/scole-roll30.yaml data/configs/scole-lab.yaml data/configs/scole-roll30-table.yaml
-               data/configs/free-tumble.yaml data/configs/scole-lab-slew.yaml tests/cli/data/hanging-si-lab.yaml)
+               data/configs/free-tumble.yaml data/configs/scole-lab-slew.yaml tests/cli/data/hanging-si-lab.yaml
+               data/configs/scole-roll30-actuators.yaml data/configs/scole-roll30-sampled.yaml
+               data/configs/scole-translate.yaml data/configs/scole-space.yaml)
   get_filename_component(name ${config} NAME_WE)
   add_test(NAME cli_print_config_roundtrip.${name}
            COMMAND ${cli_python} ${cli_dir}/check_roundtrip.py ${sim} ${PROJECT_SOURCE_DIR}/${config}
