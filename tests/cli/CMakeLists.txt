@@ -134,9 +134,9 @@ cli_args(sweep_without_file RC 1 ARGS "sweep|-j|2" STDERR "sweep needs a sweep f
 cli_args(sweep_bad_jobs RC 1 ARGS "sweep|x.yaml|-j|0|-o|@WORK@" STDERR "-j needs a number of jobs")
 set(bundled_sweep ${PROJECT_SOURCE_DIR}/data/sweeps/roll30-mmax-actuation.yaml)
 cli_args(sweep_set_ok RC 0 ARGS "sweep|${bundled_sweep}|-j|2|-o|@WORK@/s|--set|simulation.output_step=0.05"
-         STDOUT "^sweep: 4 cases: 1 input_error, 3 ok; table ")
+         STDOUT "^sweep: 10 cases: 1 input_error, 9 ok; table ")
 cli_args(sweep_set_bad_key RC 0 ARGS "sweep|${bundled_sweep}|-o|@WORK@/s|--set|simulation.output_stp=0.05"
-         STDOUT "^sweep: 4 cases: 4 input_error; table ")
+         STDOUT "^sweep: 10 cases: 10 input_error; table ")
 cli_args(sweep_set_malformed RC 1 ARGS "sweep|${bundled_sweep}|-o|@WORK@/s|--set|simulation.output_stp"
          STDERR "--set simulation.output_stp: expected key.path=value")
 cli_args(sweep_file_missing RC 1 ARGS "sweep|@WORK@/none.yaml|-o|@WORK@/out" STDERR "none\\.yaml: cannot open file")
@@ -187,7 +187,7 @@ set_tests_properties(cli_progress PROPERTIES LABELS "cli;progress" TIMEOUT 300)
 # random one, and the bundled one under two MPI ranks against -j 2.
 add_test(NAME cli_sweep_bundled
          COMMAND ${cli_python} ${cli_dir}/check_sweep.py ${sim} ${cli_work}/sweep_bundled
-                 ${PROJECT_SOURCE_DIR}/data/sweeps/roll30-mmax-actuation.yaml ok,ok,ok,input_error)
+                 ${PROJECT_SOURCE_DIR}/data/sweeps/roll30-mmax-actuation.yaml ok,ok,ok,ok,ok,ok,ok,ok,ok,input_error)
 add_test(NAME cli_sweep_random
          COMMAND ${cli_python} ${cli_dir}/check_sweep.py ${sim} ${cli_work}/sweep_random
                  ${cli_dir}/data/sweep-random.yaml ok,ok,ok,ok,ok,ok,ok)
@@ -196,7 +196,7 @@ set_tests_properties(cli_error_json_input cli_error_json_numerical cli_error_jso
 if(SCOLE_HAVE_MPI AND MPIEXEC_EXECUTABLE)
   add_test(NAME cli_sweep_mpi
            COMMAND ${cli_python} ${cli_dir}/check_sweep.py ${sim} ${cli_work}/sweep_mpi
-                   ${PROJECT_SOURCE_DIR}/data/sweeps/roll30-mmax-actuation.yaml ok,ok,ok,input_error
+                   ${PROJECT_SOURCE_DIR}/data/sweeps/roll30-mmax-actuation.yaml ok,ok,ok,ok,ok,ok,ok,ok,ok,input_error
                    --mpi ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2)
   # OpenMPI never frees what MPI_Init allocates: LeakSanitizer (SCOLE_SANITIZE, .ci/run) would
   # fail every rank at exit; the leak check stays on for everything else.
