@@ -203,8 +203,10 @@ SimulationJobResult Job::Summarise() {
     csv << ",vibration energy" << (several ? " " + sc_k.name : std::string()) << " [" << energy_unit << "]";
   const bool modal = !tangential.empty();
   if (modal) {
-    csv << ",modal force tangential [rss],modal force centrifugal [rss]";
-    for (const auto& sc_k : schemes) csv << ",modal force control " << sc_k.name << " [rss]";
+    // Root-sum-square over the mass-normalised flexible modes: force / sqrt(mass).
+    const std::string mf = " [" + s.model.units.force + "/" + s.model.units.mass + "^0.5]";
+    csv << ",modal force tangential" << mf << ",modal force centrifugal" << mf;
+    for (const auto& sc_k : schemes) csv << ",modal force control " << sc_k.name << mf;
   }
   // Free space: the three components of the zero-order moment about the rotation point (Eq. 57:
   // a rotation about a non-principal axis needs moments about the other two axes too).
