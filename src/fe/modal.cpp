@@ -123,16 +123,12 @@ ModalResult LowestModesRaw(const SpMat& K, const SpMat& M, int count, double shi
 }  // namespace
 
 namespace {
-ModalResult SpectraModes(const SpMat& K, const SpMat& M, int count, double shift) {
-  const int n = static_cast<int>(K.rows());
-
-  using Op = Spectra::SymShiftInvert<double, Eigen::Sparse, Eigen::Sparse>;
-  using BOp = Spectra::SparseSymMatProd<double>;
-  Op op(K, M);
-  BOp bop(M);
+// Shift-invert Lanczos at `shift` for the `count` eigenpairs nearest above it, ascending; K^-1
+// (or (K - shift M)^-1) is `op`, the mass `bop`. Throws NumericalError when it does not converge.
+template <class Op, class BOp>
+ModalResult ShiftInvertLanczos(Op& op, BOp& bop, int n, int count, double shift) {
   const int ncv = std::min(n, std::max(2 * count + 1, count + 30));
-  Spectra::SymGEigsShiftSolver<Op, BOp, Spectra::GEigsMode::ShiftInvert> solver(op, bop, count, ncv,
-                                                                                 shift);
+  Spectra::SymGEigsShiftSolver<Op, BOp, Spectra::GEigsMode::ShiftInvert> solver(op, bop, count, ncv, shift);
   solver.init();
   const int nconv = solver.compute(Spectra::SortRule::LargestMagn, 1000, 1e-12);
   if (solver.info() != Spectra::CompInfo::Successful || nconv < count)
@@ -145,6 +141,18 @@ ModalResult SpectraModes(const SpMat& K, const SpMat& M, int count, double shift
   r.iterations = static_cast<int>(solver.num_iterations());
   SortAscending(r);
   return r;
+}
+}  // namespace
+
+namespace {
+ModalResult SpectraModes(const SpMat& K, const SpMat& M, int count, double shift) {
+  const int n = static_cast<int>(K.rows());
+
+  using Op = Spectra::SymShiftInvert<double, Eigen::Sparse, Eigen::Sparse>;
+  using BOp = Spectra::SparseSymMatProd<double>;
+  Op op(K, M);
+  BOp bop(M);
+  return ShiftInvertLanczos(op, bop, n, count, shift);
 }
 }  // namespace
 
@@ -204,20 +212,7 @@ ModalResult LowestModesSpd(const SpMat& K, const SpMat& M, const Mat& U, int cou
     r.eigenvectors = es.eigenvectors().leftCols(count);
     return r;
   }
-  const int ncv = std::min(n, std::max(2 * count + 1, count + 30));
-  Spectra::SymGEigsShiftSolver<InverseK, MassMinusLowRank, Spectra::GEigsMode::ShiftInvert> solver(op, bop, count,
-                                                                                                  ncv, 0.0);
-  solver.init();
-  const int nconv = solver.compute(Spectra::SortRule::LargestMagn, 1000, 1e-12);
-  if (solver.info() != Spectra::CompInfo::Successful || nconv < count)
-    throw NumericalError("shift-invert Lanczos did not converge (" + std::to_string(nconv) + " of " +
-                             std::to_string(count) + " eigenpairs)",
-                         "SPECTRA_NOT_CONVERGING");
-  r.eigenvalues = solver.eigenvalues();
-  r.eigenvectors = solver.eigenvectors();
-  r.iterations = static_cast<int>(solver.num_iterations());
-  SortAscending(r);
-  return r;
+  return ShiftInvertLanczos(op, bop, n, count, 0.0);
 }
 
 Vec FrequenciesHz(const Vec& ev) {
