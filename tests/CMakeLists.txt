@@ -19,6 +19,7 @@ add_subdirectory(fe)     # closed-form element and assembly tests
 add_subdirectory(model)  # SCOLE against the paper, statics, linearisation
 add_subdirectory(io)     # strict YAML, results files
 add_subdirectory(cli)    # the scole-sim program: smoke tests and failure paths
+add_subdirectory(integrate) # the CVODE layer
 add_subdirectory(dynamics)  # equations of motion, integrals, CVODE
 add_subdirectory(maneuver)  # maneuver planning
 add_subdirectory(render)    # scene, OSMesa renderer, mesh files, plots, VTK series

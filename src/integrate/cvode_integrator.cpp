@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "integrate/compiled_vector_ops.hpp"
 #include "scole/core/error.hpp"
 
 namespace scole::integrate {
@@ -108,7 +109,12 @@ struct CvodeIntegrator::Impl {
   Impl(OdeSystem& s, const CvodeOptions& o) : system(s), options(o), n(s.size()) {
     if (SUNContext_Create(nullptr, &ctx) != 0) throw NumericalError("SUNContext_Create failed");
     y = N_VNew_Serial(n, ctx);
-    if (y) N_VEnableFusedOps_Serial(y, SUNTRUE);  // fewer passes over small vectors per step
+    // Fused operations: fewer passes over small vectors per step; the arithmetic compiled here
+    // (Debian's library is built unoptimised; compiled_vector_ops.hpp). Clones inherit both.
+    if (y) {
+      N_VEnableFusedOps_Serial(y, SUNTRUE);
+      detail::InstallCompiledVectorOps(y);
+    }
     mem = CVodeCreate(o.method == Method::kBdf ? CV_BDF : CV_ADAMS, ctx);
     if (!y || !mem) throw NumericalError("CVODE allocation failed", "CV_MEM_FAIL");
     CVodeSetErrHandlerFn(mem, &ErrHandler, this);
