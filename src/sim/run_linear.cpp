@@ -130,14 +130,14 @@ void Job::RunFirstOrder() {
     else Hx.bottomRows(ii.n) = act.H();
     const Mat Hf = Xf.transpose() * act.H();
     Eigen::Matrix<double, 12, 1> g;
+    dynamics::FirstOrderOde::ForceFn forces;  // none when the scheme adds no elastic force (shuttle)
+    if (!Hx.isZero(0))
+      forces = [&](double, const dynamics::ReferenceMotion& r, const Eigen::Ref<const Vec>&, Eigen::Ref<Vec> f) {
+        g = act.Basis(to_rigid_accel(r));
+        f.noalias() += Hx * g;
+      };
     dynamics::FirstOrderOde ode(
-        *eq, [&](double t, dynamics::ReferenceMotion& r) { ref.Motion(t, r); }, true,
-        [&](double t, const Eigen::Ref<const Vec>&, Eigen::Ref<Vec> f) {
-          dynamics::ReferenceMotion r;
-          ref.Motion(t, r);
-          g = act.Basis(to_rigid_accel(r));
-          f.noalias() += Hx * g;
-        });
+        *eq, [&](double t, dynamics::ReferenceMotion& r) { ref.Motion(t, r); }, true, forces);
     integrate::CvodeIntegrator cv(ode, co);
     SchemeRecord& R = rec[cur];
     R.motion.scheme = schemes[cur].name;

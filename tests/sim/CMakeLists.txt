@@ -3,3 +3,5 @@
 # lsan.supp silences the leaks inside OSMesa, PLplot's driver loader and fontconfig.
 set(lsan "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0")
 scole_test(sim_pictures_test pictures_test.cpp ENVIRONMENT ${lsan})
+scole_test(sim_format_test format_test.cpp)
+target_include_directories(sim_format_test PRIVATE ${PROJECT_SOURCE_DIR}/src)

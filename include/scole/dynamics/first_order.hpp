@@ -177,6 +177,12 @@ class SingleAxisLinear : public LinearizedEquations {
   // [Ga, K0, Ka, Kb, Kaa]; empty when dense storage is faster (quasi-modal).
   std::array<SpMat, 5> sparse_;
   bool use_sparse_ = false;
+  // Dense storage: the nonzero ones of [K0 Ka Kaa Kb Ga] side by side, so that r is one
+  // product with the matching blocks of [x; a x; a^2 x; b x; a x'] (z_, workspace: Restoring
+  // is not reentrant). Quasi-modally K_a = 0 (the rate enters K only squared).
+  Mat stacked_;
+  std::array<bool, 5> block_used_{};
+  mutable Vec z_;
 };
 
 /// Eigenvalues of Eq. 50 frozen at one instant (Sec. VII, Tables 5-6): the roots of
@@ -197,8 +203,10 @@ ModalEigenvalues FrozenEigenvalues(const Mat& M, const Mat& G, const Mat& K, int
 class FirstOrderOde : public integrate::OdeSystem {
  public:
   using ReferenceFn = std::function<void(double t, ReferenceMotion& ref)>;
-  /// Adds the applied perturbation forces [F_1 | M_1 | Q_1] at time t to `f` (size dof).
-  using ForceFn = std::function<void(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> f)>;
+  /// Adds the applied perturbation forces [F_1 | M_1 | Q_1] at time t (reference motion `ref`,
+  /// already evaluated) to `f` (size dof).
+  using ForceFn = std::function<void(double t, const ReferenceMotion& ref, const Eigen::Ref<const Vec>& y,
+                                     Eigen::Ref<Vec> f)>;
 
   FirstOrderOde(const LinearizedEquations& eq, ReferenceFn reference, bool include_disturbance,
                 ForceFn forces = {});
