@@ -37,7 +37,7 @@ scole_module(io SOURCES io/yaml_reader.cpp io/config_override.cpp io/hdf5_result
              DEPS scole::model PRIVATE_DEPS yaml-cpp::yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge)
 scole_module(sim SOURCES sim/scenario_file.cpp sim/scenario_print.cpp sim/run_case.cpp sim/modal_job.cpp
                          sim/simulation_job.cpp sim/job.cpp sim/run_nonlinear.cpp sim/run_linear.cpp
-                         sim/pictures.cpp sim/picture_plots.cpp
+                         sim/pictures.cpp sim/picture_plots.cpp sim/build_cache.cpp
              DEPS scole::io scole::dynamics scole::maneuver
              PRIVATE_DEPS yaml-cpp::yaml-cpp scole::render)
 if(SCOLE_HAVE_HDF5)

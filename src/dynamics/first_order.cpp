@@ -337,17 +337,9 @@ SingleAxisLinear::SingleAxisLinear(const LinearizedEquations& eq, const Vec3& ax
   Eigen::Index nnz = 0;
   for (const Mat* A : mats) nnz += (A->array() != 0.0).count();
   use_sparse_ = n_ > 60 && nnz < Eigen::Index(5) * n_ * n_ / 4;  // under a quarter full
-  if (use_sparse_) {
+  for (int i = 0; i < 5; ++i) nonzero_[i] = !mats[i]->isZero(0);
+  if (use_sparse_)
     for (int i = 0; i < 5; ++i) sparse_[i] = mats[i]->sparseView();
-  } else {
-    const Mat* order[5] = {&K0_, &Ka_, &Kaa_, &Kb_, &Ga_};
-    int used = 0;
-    for (int i = 0; i < 5; ++i) used += (block_used_[i] = !order[i]->isZero(0));
-    stacked_.resize(n_, used * n_);
-    for (int i = 0, k = 0; i < 5; ++i)
-      if (block_used_[i]) stacked_.middleCols(n_ * k++, n_) = *order[i];
-    z_.resize(used * n_);
-  }
 }
 
 void SingleAxisLinear::Residual(const ReferenceMotion& ref, const Eigen::Ref<const Vec>& x,
@@ -378,19 +370,13 @@ void SingleAxisLinear::Restoring(const ReferenceMotion& ref, const Eigen::Ref<co
     if (b != 0) r.noalias() += b * (sparse_[3] * x);
     return;
   }
-  if (a == 0 && b == 0) {
-    r.noalias() = K0_ * x;
-    return;
+  r.noalias() = K0_ * x;
+  if (a != 0) {
+    if (nonzero_[0]) r.noalias() += a * (Ga_ * xd);
+    if (nonzero_[2]) r.noalias() += a * (Ka_ * x);
+    if (nonzero_[4]) r.noalias() += (a * a) * (Kaa_ * x);
   }
-  const int n = n_;
-  int k = 0;
-  if (block_used_[0]) z_.segment(n * k++, n) = x;
-  if (block_used_[1]) z_.segment(n * k++, n) = a * x;
-  if (block_used_[2]) z_.segment(n * k++, n) = (a * a) * x;
-  if (block_used_[3]) z_.segment(n * k++, n) = b * x;
-  if (block_used_[4]) z_.segment(n * k++, n) = a * xd;
-  if (k == 0) r.setZero();
-  else r.noalias() = stacked_ * z_;
+  if (b != 0 && nonzero_[3]) r.noalias() += b * (Kb_ * x);
 }
 
 void SingleAxisLinear::Matrices(const ReferenceMotion& ref, Mat& G, Mat& K) const {

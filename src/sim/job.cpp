@@ -40,7 +40,27 @@ void Reference::Motion(double t, dynamics::ReferenceMotion& r) const {
   r.dV = -r.dw.cross(P);
 }
 
-Job::Job(const Scenario& scenario, const ProgressFn& progress_fn)
+std::string KeyOf(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%a", v);
+  return b;
+}
+
+namespace {
+
+std::shared_ptr<const BuiltModel> Build(const Scenario& s, BuildCache* cache, const std::string& key) {
+  auto make = [&] {
+    model::Spacecraft sc = model::Spacecraft::Build(
+        s.model, {s.environment.type == EnvironmentType::kLaboratory, s.environment.gravity});
+    // About O, or B; the stiffening basis only when consistent stiffening is asked for.
+    dynamics::InertiaIntegrals ii = dynamics::ComputeInertiaIntegrals(sc, s.simulation->consistent_stiffening);
+    return std::make_shared<const BuiltModel>(BuiltModel{std::move(sc), std::move(ii)});
+  };
+  return key.empty() ? make() : cache->Get<BuiltModel>(key, make);
+}
+}  // namespace
+
+Job::Job(const Scenario& scenario, const ProgressFn& progress_fn, BuildCache* cache_in)
     : s(scenario),
       c(*scenario.simulation),
       m(scenario.maneuver),
@@ -49,9 +69,14 @@ Job::Job(const Scenario& scenario, const ProgressFn& progress_fn)
       lab(scenario.environment.type == EnvironmentType::kLaboratory),
       orbit(scenario.environment.type == EnvironmentType::kOrbit),
       nonlinear(c.equations == SimulationConfig::Equations::kNonlinear),
-      sc(model::Spacecraft::Build(s.model, {lab, s.environment.gravity})),
-      // About O, or B; the stiffening basis only when consistent stiffening is asked for.
-      ii(dynamics::ComputeInertiaIntegrals(sc, c.consistent_stiffening)),
+      cache(scenario.model_key.empty() ? nullptr : cache_in),
+      built_key(cache ? s.model_key + "\nenvironment " + ToString(s.environment.type) + " " +
+                            KeyOf(s.environment.gravity) + " stiffening basis " +
+                            (c.consistent_stiffening ? "yes" : "no")
+                      : std::string()),
+      built(Build(s, cache, built_key)),
+      sc(built->sc),
+      ii(built->ii),
       mp(sc.Mass()) {
   ref.e = m.axis;
   ref.P = (m.about == "center_of_mass") ? mp.center_of_mass : s.model.FindPoint(m.about)->x;

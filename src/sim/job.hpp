@@ -23,6 +23,7 @@
 #include "scole/maneuver/actuation.hpp"
 #include "scole/maneuver/profile.hpp"
 #include "scole/model/spacecraft.hpp"
+#include "scole/sim/build_cache.hpp"
 #include "scole/sim/pictures.hpp"
 #include "scole/sim/simulation_job.hpp"
 
@@ -46,9 +47,18 @@ struct SchemeRecord {
   SchemeMotion motion;                  // for the pictures (when they draw motion)
 };
 
+// A double's exact bits ("%a"), for cache keys.
+std::string KeyOf(double v);
+
+// The spacecraft and its inertia integrals (shared through a BuildCache across runs).
+struct BuiltModel {
+  model::Spacecraft sc;
+  dynamics::InertiaIntegrals ii;
+};
+
 class Job {
  public:
-  Job(const Scenario& scenario, const ProgressFn& progress);
+  Job(const Scenario& scenario, const ProgressFn& progress, BuildCache* cache);
   void RunLaboratory();
   void RunNonlinear();
   void RunTabulated();
@@ -61,6 +71,12 @@ class Job {
   void Track(const Vec& q_fe);  // validity guard, from the FE appendage coordinates
   double Vib(const Eigen::Ref<const Vec>& q, const Eigen::Ref<const Vec>& qd) const;
   void SetupDone();             // building the equations ends here
+  // What `make` (returning std::shared_ptr<const T>) builds from the model, the cached one
+  // when there is a cache; `what` names everything else it is built from.
+  template <class T, class Make>
+  std::shared_ptr<const T> Cached(const std::string& what, Make&& make) const {
+    return cache ? cache->Get<T>(built_key + '\n' + what, make) : make();
+  }
   void Add(const integrate::CvodeStats& st);
   // The shuttle's loads: the zero-order resultants (Eq. 44) on the body (about O, or B).
   std::function<void(double, const Eigen::Ref<const Vec>&, dynamics::Loads&)> ZeroOrder(
@@ -83,8 +99,11 @@ class Job {
   ProgressFn progress;
   std::chrono::steady_clock::time_point wall0;
   bool lab, orbit, nonlinear;
-  model::Spacecraft sc;
-  dynamics::InertiaIntegrals ii;
+  BuildCache* cache;                        // may be null
+  std::string built_key;                    // BuiltModel's key in the cache (empty: none)
+  std::shared_ptr<const BuiltModel> built;
+  const model::Spacecraft& sc;
+  const dynamics::InertiaIntegrals& ii;
   model::MassProperties mp;
   Reference ref;
   double I_axis = 0;                        // the planning inertia (mass for a translation)

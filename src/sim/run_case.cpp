@@ -57,14 +57,15 @@ struct JobOutput {
   std::vector<std::pair<std::string, std::string>> files;  // summary.json first
 };
 
-JobOutput RunJob(const Scenario& scenario, const ProgressFn& progress, const std::atomic<int>* stop) {
+JobOutput RunJob(const Scenario& scenario, const ProgressFn& progress, const std::atomic<int>* stop,
+                 BuildCache* cache) {
   JobOutput o;
   if (scenario.simulation) {
     auto hook = [&](double t, double t_end) {
       if (stop && stop->load() != 0) throw Interrupted();
       if (progress) progress(t, t_end);
     };
-    SimulationJobResult r = RunSimulationJob(scenario, hook);
+    SimulationJobResult r = RunSimulationJob(scenario, hook, cache);
     o.summary = r.summary.Dump();
     o.files = {{"summary.json", o.summary}, {"history.csv", std::move(r.history_csv)}};
     for (auto& f : r.files) o.files.push_back(std::move(f));  // matrices, tables, pictures
@@ -139,9 +140,9 @@ RunOutcome RunCase(const RunRequest& q) {
     return o;
   };
   try {
-    const Scenario scenario = LoadScenario(q.config, q.overrides);
+    const Scenario scenario = LoadScenario(q.config, q.overrides, q.cache);
     o.config_text = PrintScenario(scenario);
-    JobOutput job = RunJob(scenario, q.progress, q.stop);
+    JobOutput job = RunJob(scenario, q.progress, q.stop, q.cache);
     if (!q.out_dir.empty()) {
       io::AtomicOutputs out(q.out_dir);
       if (q.hdf5) out.Add("results.h5", Hdf5Of(job));  // before the tables are moved out of `job`

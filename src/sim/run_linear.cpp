@@ -81,22 +81,41 @@ void Job::RunTabulated() {
 void Job::RunFirstOrder() {
   // Free space, first-order (Eq. 50) or quasi-modal (Eq. 67): one integration per actuation
   // scheme, the scheme's elastic forces Q_1 = H g(t) added to the disturbance (actuation.hpp).
-  std::unique_ptr<dynamics::LinearizedEquations> eq;
-  std::unique_ptr<dynamics::QuasiModal> quasi;
-  std::unique_ptr<dynamics::FirstOrderFree> full;
-  full = std::make_unique<dynamics::FirstOrderFree>(ii, stiff, c.damping_ratio);
-  if (c.equations == SimulationConfig::Equations::kQuasiModal)
-    quasi = std::make_unique<dynamics::QuasiModal>(ii, stiff, c.modes > 0 ? c.modes : 20, c.damping_ratio);
+  // The operators are built from the model and the simulation settings alone, the single-axis
+  // matrices also from the axis: all shared with other runs through the cache, if any.
+  const std::string settings = std::string(stiff == dynamics::Stiffening::kConsistent ? "consistent" : "conventional") +
+                               " damping " + KeyOf(c.damping_ratio);
+  const int n_modes = c.modes > 0 ? c.modes : 20;
+  // Full order (Eq. 50) holds a reference to the integrals: its entry keeps them alive.
+  struct FullOrder {
+    std::shared_ptr<const BuiltModel> keep;
+    dynamics::FirstOrderFree op;
+  };
+  const auto full_entry = Cached<FullOrder>("first order " + settings, [&] {
+    return std::shared_ptr<const FullOrder>(new FullOrder{built, dynamics::FirstOrderFree(ii, stiff, c.damping_ratio)});
+  });
+  const dynamics::FirstOrderFree* full = &full_entry->op;
+  const bool use_quasi = c.equations == SimulationConfig::Equations::kQuasiModal;
+  const std::string quasi_key = "quasi-modal " + std::to_string(n_modes) + " " + settings;
+  std::shared_ptr<const dynamics::QuasiModal> quasi;
+  if (use_quasi)
+    quasi = Cached<dynamics::QuasiModal>(quasi_key, [&] {
+      return std::make_shared<const dynamics::QuasiModal>(ii, stiff, n_modes, c.damping_ratio);
+    });
   // The maneuver is a rotation about a fixed body axis through a fixed point (or a
   // translation): the matrices are affine in (rate, acceleration, rate^2), extracted once
   // (first_order.hpp); at full order the exact Jacobian lets BDF reuse one LU for many steps.
   const Vec3 e_rot = m.translation ? Vec3::Zero() : ref.e;
   const Vec3 v_lin = m.translation ? ref.e : Vec3(-ref.e.cross(ref.P));
-  if (quasi)
-    eq = std::make_unique<dynamics::SingleAxisLinear>(*quasi, e_rot, v_lin);
-  else
-    eq = std::make_unique<dynamics::SingleAxisLinear>(*full, e_rot, v_lin);
-  const auto* sa = static_cast<const dynamics::SingleAxisLinear*>(eq.get());
+  std::string axis_key = use_quasi ? quasi_key : "first order " + settings;
+  axis_key.append(" single axis");
+  for (int k = 0; k < 3; ++k) axis_key.append(" ").append(KeyOf(e_rot[k])).append(" ").append(KeyOf(v_lin[k]));
+  const auto sa_ptr = Cached<dynamics::SingleAxisLinear>(axis_key, [&] {
+    return std::make_shared<const dynamics::SingleAxisLinear>(
+        use_quasi ? static_cast<const dynamics::LinearizedEquations&>(*quasi) : *full, e_rot, v_lin);
+  });
+  const dynamics::SingleAxisLinear* sa = sa_ptr.get();
+  const dynamics::LinearizedEquations* eq = sa;
   dof = eq->dof();
   const int N = dof;
   if (!c.eigen_times.empty())  // frozen eigenvalues of the integrated equations (Tables 5-6)
@@ -109,7 +128,14 @@ void Job::RunFirstOrder() {
         },
         N);
   // Modal forces (Fig. 8b) on the pre-maneuver flexible modes: X_q^T Q, root-sum-square.
-  const Mat Xmodes = quasi ? quasi->X() : dynamics::QuasiModal(ii, stiff, c.modes > 0 ? c.modes : 20).X();
+  const Mat Xmodes = quasi ? quasi->X()
+                           : Cached<dynamics::QuasiModal>("quasi-modal " + std::to_string(n_modes) + " " + settings +
+                                                              " (modal forces)",
+                                                          [&] {
+                                                            return std::make_shared<const dynamics::QuasiModal>(
+                                                                ii, stiff, n_modes);
+                                                          })
+                                 ->X();
   const Mat Xf = Xmodes.bottomRows(ii.n).rightCols(Xmodes.cols() - 6);
   // Vibration energy and the map to the nodal displacements, in the integrated coordinates.
   const Mat Xq = quasi ? Mat(quasi->X().bottomRows(ii.n)) : Mat();

@@ -1,5 +1,8 @@
 #include <Eigen/LU>
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <memory>
 
 #include "io/yaml_reader.hpp"
 #include "scole/io/model_file.hpp"
@@ -270,7 +273,7 @@ ActuationConfig ReadActuation(const YamlReader& r, const Scenario& s) {
 
 }  // namespace
 
-Scenario LoadScenario(const std::string& path, const std::vector<io::ConfigOverride>& overrides) {
+Scenario LoadScenario(const std::string& path, const std::vector<io::ConfigOverride>& overrides, BuildCache* cache) {
   const YamlReader root = YamlReader::Load(path, overrides);
   root.ExpectMap({"model", "environment", "modes", "reference", "simulation", "maneuver", "actuation", "output"});
   Scenario s;
@@ -278,7 +281,15 @@ Scenario LoadScenario(const std::string& path, const std::vector<io::ConfigOverr
   const YamlReader mr = root["model"];
   s.model_file = io::detail::Resolve(path, mr.AsString());
   try {
-    s.model = io::LoadModel(s.model_file);
+    // With a cache: parsed once per model file text (a sweep's cases name the same file).
+    std::ifstream in(s.model_file, std::ios::binary);
+    if (cache && in) {
+      s.model_key = s.model_file + '\n' + std::string(std::istreambuf_iterator<char>(in), {});
+      s.model = *cache->Get<model::ModelSpec>(
+          s.model_key, [&] { return std::make_shared<const model::ModelSpec>(io::LoadModel(s.model_file)); });
+    } else {
+      s.model = io::LoadModel(s.model_file);
+    }
   } catch (const InputError& e) {
     // A missing model file is the scenario's mistake: say where it was named.
     if (e.where().line == 0 && e.key().empty())

@@ -10,8 +10,8 @@
 
 namespace scole::sim {
 
-SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progress) {
-  detail::Job job(s, progress);
+SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progress, BuildCache* cache) {
+  detail::Job job(s, progress, cache);
   const bool nonlinear = s.simulation->equations == SimulationConfig::Equations::kNonlinear;
   if (nonlinear && s.environment.type == EnvironmentType::kLaboratory)
     job.RunLaboratory();

@@ -86,7 +86,7 @@ struct Runner {
   const SweepOptions& options;
   std::mutex pictures;  // PLplot and OSMesa are not thread-safe: one picture-making case at a time
 
-  CaseResult Run(const SweepCase& c) {
+  CaseResult Run(const SweepCase& c, sim::BuildCache& cache) {
     CaseResult r;
     r.id = c.id;
     const fs::path dir = fs::path(options.out_dir) / CaseDirName(c.id);
@@ -106,6 +106,7 @@ struct Runner {
     q.write_config = true;
     q.hdf5 = options.hdf5;
     q.stop = options.stop;
+    q.cache = &cache;
     std::unique_lock<std::mutex> lock(pictures, std::defer_lock);
     if (spec.pictures) lock.lock();
     const sim::RunOutcome o = sim::RunCase(q);
@@ -143,11 +144,12 @@ std::vector<CaseResult> RunSweepCases(const SweepSpec& spec, const SweepOptions&
   std::exception_ptr bug;  // the first unexpected exception of a worker, rethrown after the join
   std::atomic<bool> failed{false};
   auto work = [&] {
+    sim::BuildCache cache;  // this worker's: cases that share a model build it once
     for (std::size_t i = next++; i < mine.size(); i = next++) {
       if ((options.stop && options.stop->load() != 0) || failed) return;
       CaseResult r;
       try {
-        r = runner.Run(*mine[i]);
+        r = runner.Run(*mine[i], cache);
       } catch (...) {
         const std::lock_guard<std::mutex> g(done_lock);
         if (!bug) bug = std::current_exception();

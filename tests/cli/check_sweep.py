@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """A sweep: the table is complete (one row per case, the statuses expected), each case
-directory holds its config.yaml and either its results or error.json, --resume runs no
+directory holds its config.yaml and either its results or error.json, each case's results
+equal a standalone run of its config.yaml (byte for byte: the shared model cache), --resume runs no
 finished case again (summary.json's mtime unchanged) but re-runs a case whose config changed,
 and a second run gives the same table (seeded draws). With --mpi, the same sweep under
 mpiexec with two ranks gives the same table as -j 2 (timings excluded).
@@ -10,6 +11,7 @@ usage: check_sweep.py SCOLE_SIM WORK SWEEP STATUSES [--mpi MPIEXEC ARG ...]
 """
 import csv
 import io
+import json
 import os
 import shutil
 import subprocess
@@ -54,6 +56,35 @@ def check_case_dirs(out, rows, problems):
         problems.append(f"temporary files left in {out}: {hidden}")
 
 
+def comparable_summary(path):
+    """summary.json without what legitimately differs between two runs of one scenario."""
+    with open(path, encoding="utf-8") as f:
+        j = json.load(f)
+    j.pop("scenario", None)
+    for k in ("wall_time_s", "setup_time_s", "integration_time_s"):
+        j.get("simulation", {}).pop(k, None)
+    return j
+
+
+def check_standalone(sim, work, out, rows, problems):
+    """Each case equals a standalone run of its config.yaml, byte for byte: the sweep's
+    workers share what they build from the model (sim/build_cache.hpp), which must not
+    change a single digit."""
+    for r in rows:
+        if r["status"] != "ok":
+            continue
+        case = os.path.join(out, r["case"])
+        alone = os.path.join(work, "standalone", r["case"])
+        run([sim, os.path.join(case, "config.yaml"), "-q", "-o", alone])
+        for name in sorted(os.listdir(case)):
+            if name.endswith(".csv"):
+                with open(os.path.join(case, name), "rb") as f1, open(os.path.join(alone, name), "rb") as f2:
+                    if f1.read() != f2.read():
+                        problems.append(f"{r['case']}/{name} differs from a standalone run of its config.yaml")
+        if comparable_summary(os.path.join(case, "summary.json")) != comparable_summary(os.path.join(alone, "summary.json")):
+            problems.append(f"{r['case']}/summary.json differs from a standalone run of its config.yaml")
+
+
 def main(argv):
     sim, work, sweep, statuses = argv[1:5]
     mpi = argv[6:] if len(argv) > 5 and argv[5] == "--mpi" else None
@@ -71,6 +102,7 @@ def main(argv):
         if r["status"] != "ok" and not r["message"]:
             problems.append(f"{r['case']} failed without a message")
     check_case_dirs(a, rows, problems)
+    check_standalone(sim, work, a, rows, problems)
 
     if mpi:
         b = os.path.join(work, "mpi")

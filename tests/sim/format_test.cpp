@@ -18,7 +18,7 @@ std::string Printf(const char* f, double v) {
   return b;
 }
 
-TEST(SimFormat, GeneralFormatIsPrintfs) {
+TEST(sim_Format, GeneralFormatIsPrintfs) {
   std::vector<double> values = {0.0, -0.0, 1.0, -1.0, 0.1, 1.0 / 3, 123456789.0, 1e-5, 1e-4, 9.9999999995e-5,
                                 1e15, 1e16, 1e-300, 1e300, 4.9e-324, 2.2250738585072014e-308,
                                 std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
@@ -31,7 +31,7 @@ TEST(SimFormat, GeneralFormatIsPrintfs) {
     for (double v : values) EXPECT_EQ(Printf(f, v), scole::sim::detail::Fmt(f, v)) << f << " " << v;
 }
 
-TEST(SimFormat, OtherFormatsGoThroughPrintf) {
+TEST(sim_Format, OtherFormatsGoThroughPrintf) {
   EXPECT_EQ("3.14", scole::sim::detail::Fmt("%.2f", 3.14159));
   EXPECT_EQ("1.00e+03", scole::sim::detail::Fmt("%.2e", 1000.0));
   EXPECT_EQ("12%", scole::sim::detail::Fmt("%.0f%%", 12.3));

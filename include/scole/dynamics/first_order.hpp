@@ -177,12 +177,9 @@ class SingleAxisLinear : public LinearizedEquations {
   // [Ga, K0, Ka, Kb, Kaa]; empty when dense storage is faster (quasi-modal).
   std::array<SpMat, 5> sparse_;
   bool use_sparse_ = false;
-  // Dense storage: the nonzero ones of [K0 Ka Kaa Kb Ga] side by side, so that r is one
-  // product with the matching blocks of [x; a x; a^2 x; b x; a x'] (z_, workspace: Restoring
-  // is not reentrant). Quasi-modally K_a = 0 (the rate enters K only squared).
-  Mat stacked_;
-  std::array<bool, 5> block_used_{};
-  mutable Vec z_;
+  // Which of [Ga, K0, Ka, Kb, Kaa] are nonzero (quasi-modally K_a = 0: the rate enters K only
+  // squared); the products of the others are skipped.
+  std::array<bool, 5> nonzero_{};
 };
 
 /// Eigenvalues of Eq. 50 frozen at one instant (Sec. VII, Tables 5-6): the roots of

@@ -35,6 +35,8 @@ struct RunRequest {
   ProgressFn progress;                        ///< may be empty
   /// Non-zero (a signal number): stop at the next output time, write nothing. May be null.
   const std::atomic<int>* stop = nullptr;
+  /// The worker's BuildCache (sweeps: one per thread or rank), or null.
+  BuildCache* cache = nullptr;
 };
 
 struct RunOutcome {

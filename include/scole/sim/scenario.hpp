@@ -10,6 +10,7 @@
 #include "scole/io/config_override.hpp"
 #include "scole/maneuver/actuation.hpp"
 #include "scole/model/model_spec.hpp"
+#include "scole/sim/build_cache.hpp"
 #include "scole/sim/pictures.hpp"
 
 namespace scole::sim {
@@ -98,6 +99,9 @@ struct Scenario {
   std::string file;        ///< the scenario file
   std::string model_file;  ///< resolved path of the model
   model::ModelSpec model;
+  /// The model file's path and text when loaded through a BuildCache (what the structures
+  /// built from the model are keyed on); empty otherwise.
+  std::string model_key;
   EnvironmentConfig environment;
   ModesConfig modes;
   std::optional<PaperReference> reference;
@@ -109,8 +113,10 @@ struct Scenario {
 };
 
 /// Loads a scenario and the files it names, with `overrides` applied to the scenario's YAML
-/// tree before the strict parse (--set, sweep cases). Throws InputError.
-Scenario LoadScenario(const std::string& path, const std::vector<io::ConfigOverride>& overrides = {});
+/// tree before the strict parse (--set, sweep cases). With a cache, the model file is parsed
+/// once per text (build_cache.hpp). Throws InputError.
+Scenario LoadScenario(const std::string& path, const std::vector<io::ConfigOverride>& overrides = {},
+                      BuildCache* cache = nullptr);
 
 /// The scenario fully resolved (every default filled in) as a YAML scenario file that reads
 /// back to the same Scenario (--print-config, a sweep case's config.yaml). Paths are absolute.
