@@ -13,6 +13,7 @@
 #include "scole/dynamics/nonlinear_free.hpp"
 #include "scole/dynamics/nonlinear_lab.hpp"
 #include "scole/io/model_file.hpp"
+#include "scole/maneuver/actuation.hpp"
 #include "scole/model/statics.hpp"
 #include "test_models.hpp"
 
@@ -87,6 +88,27 @@ TEST(NoAllocation, RightHandSides) {
   before = g_allocations.load();
   for (int i = 0; i < 10; ++i) sode.Rhs(0.1 * i, u, ud);
   EXPECT_EQ(g_allocations.load() - before, 0) << "allocations in the single-axis right-hand side";
+  // With the elastic forces of an actuation scheme, as the quasi-modal runs add them
+  // (src/sim/run_linear.cpp): Q_1 = X_q^T H g(t).
+  const maneuver::Actuation act(sc, {"distributed", maneuver::SchemeSpec::Type::kDistributed, {}});
+  const Mat Hx = qm.X().bottomRows(ii.n).transpose() * act.H();
+  Eigen::Matrix<double, 12, 1> g;
+  auto roll = [](double t, ReferenceMotion& r) {
+    r.w = Vec3(t, 0, 0);
+    r.dw = Vec3(1, 0, 0);
+    r.V = Vec3(0, 0.1 * t, 0);
+    r.dV = Vec3(0, 0.1, 0);
+  };
+  FirstOrderOde aode(
+      sa, roll, true, [&](double, const ReferenceMotion& r, const Eigen::Ref<const Vec>&, Eigen::Ref<Vec> f) {
+        g = act.Basis({r.dV + r.w.cross(r.V), r.w, r.dw});
+        f.noalias() += Hx * g;
+      });
+  aode.Rhs(0, u, ud);
+  before = g_allocations.load();
+  for (int i = 0; i < 10; ++i) aode.Rhs(0.1 * i, u, ud);
+  EXPECT_EQ(g_allocations.load() - before, 0) << "allocations in the right-hand side with actuation forces";
+  EXPECT_GT(Hx.cwiseAbs().maxCoeff(), 0) << "the distributed scheme adds elastic forces";
   // The N x N Newton solver of the single-axis system.
   Vec bx = Vec::Constant(sode.size(), 1e-3);
   sode.NewtonSetup(0.5, u, 1e-3);
