@@ -145,7 +145,7 @@ RunOutcome RunCase(const RunRequest& q) {
     JobOutput job = RunJob(scenario, q.progress, q.stop, q.cache);
     if (!q.out_dir.empty()) {
       io::AtomicOutputs out(q.out_dir);
-      if (q.hdf5) out.Add("results.h5", Hdf5Of(job));  // before the tables are moved out of `job`
+      if (q.hdf5 || (scenario.pictures && scenario.pictures->hdf5)) out.Add("results.h5", Hdf5Of(job));  // before the tables are moved out of `job`
       for (auto& [name, text] : job.files) out.Add(name, std::move(text));
       if (q.write_config) out.Add("config.yaml", o.config_text);
       out.Commit();

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "io/yaml_reader.hpp"
+#include "scole/io/hdf5_results.hpp"
 #include "scole/io/model_file.hpp"
 #include "scole/sim/scenario.hpp"
 
@@ -166,9 +167,12 @@ PicturesConfig::Modes LoadModePictures(const YamlReader& r) {
 }
 
 PicturesConfig LoadPictures(const YamlReader& r) {
-  r.ExpectMap({"plots", "paraview", "paraview_step", "timelapse", "frames", "modes"});
+  r.ExpectMap({"plots", "paraview", "paraview_step", "hdf5", "timelapse", "frames", "modes"});
   PicturesConfig c;
   c.plots = r.Get("plots", c.plots);
+  c.hdf5 = r.Get("hdf5", c.hdf5);
+  if (c.hdf5 && !io::Hdf5Available())
+    r["hdf5"].Fail("this scole-sim was built without HDF5", "true", "false, or a build with libhdf5-dev");
   c.paraview = r.Get("paraview", c.paraview);
   if (r.Has("paraview_step")) c.paraview_step = r["paraview_step"].Positive(true);
   if (r.Has("timelapse")) c.timelapse = LoadTimelapse(r["timelapse"]);

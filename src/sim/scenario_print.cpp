@@ -222,6 +222,7 @@ void PrintOutput(const Scenario& s, Writer& w) {
   w.Key(1, "plots", Bool(o.plots));
   w.Key(1, "paraview", Bool(o.paraview));
   w.Key(1, "paraview_step", Num(o.paraview_step));
+  w.Key(1, "hdf5", Bool(o.hdf5));
   w.Map(1, "timelapse");
   w.Key(2, "times", List(o.timelapse.times));
   w.Key(2, "amplification", Num(o.timelapse.amplification));

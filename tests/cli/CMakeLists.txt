@@ -212,4 +212,10 @@ if(SCOLE_HAVE_HDF5)
            COMMAND ${cli_python} ${cli_dir}/check_hdf5.py ${sim} ${cli_work}/hdf5
                    ${PROJECT_SOURCE_DIR}/data/configs/scole-roll30.yaml)
   set_tests_properties(cli_hdf5 PROPERTIES LABELS "cli;hdf5" TIMEOUT 300)
+  # The same from the scenario's output section (no plots: the same four files).
+  add_test(NAME cli_hdf5_config_key
+           COMMAND ${cli_python} ${cli_dir}/check_hdf5.py ${sim} ${cli_work}/hdf5_key
+                   ${PROJECT_SOURCE_DIR}/data/configs/scole-roll30.yaml
+                   --set output.hdf5=true --set output.plots=false)
+  set_tests_properties(cli_hdf5_config_key PROPERTIES LABELS "cli;hdf5" TIMEOUT 300)
 endif()

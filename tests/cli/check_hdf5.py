@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
-"""--hdf5: the run writes DIR/results.h5 (an HDF5 file, by its signature, holding the history's
+"""--hdf5 (or the FLAGS given, e.g. --set output.hdf5=true): the run writes DIR/results.h5 (an HDF5 file, by its signature, holding the history's
 column names, the summary's text and room for the history's numbers) beside the usual results,
 and nothing else.
 
-usage: check_hdf5.py SCOLE_SIM WORK CONFIG
+usage: check_hdf5.py SCOLE_SIM WORK CONFIG [FLAGS ...]
 """
 import os
 import subprocess
@@ -16,8 +16,9 @@ SIGNATURE = b"\x89HDF\r\n\x1a\n"
 
 def main(argv):
     sim, work, config = argv[1:4]
+    flags = argv[4:] or ["--hdf5"]
     out = os.path.join(work, "out")
-    p = subprocess.run([sim, config, "-q", "--hdf5", "-o", out], capture_output=True, text=True, timeout=300)
+    p = subprocess.run([sim, config, "-q", *flags, "-o", out], capture_output=True, text=True, timeout=300)
     problems = []
     if p.returncode != 0:
         problems.append(f"exit code {p.returncode}")

@@ -71,6 +71,7 @@ struct PicturesConfig {
     int width = 1024, height = 768;
   } frames;
   bool paraview = false;                ///< DIR/motion-<scheme>.pvd + .vtp files
+  bool hdf5 = false;                    ///< DIR/results.h5 too, as --hdf5 (not a picture; needs an HDF5 build)
   double paraview_step = 0.1;           ///< [s] between the series' steps (0: every output time)
   /// The mode-shape pictures of the modal job (MakeModePictures); a simulation run ignores them.
   struct Modes {
