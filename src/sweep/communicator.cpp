@@ -1,5 +1,5 @@
 // The processes of a sweep: one, or MPI's world (built with SCOLE_HAVE_MPI and started by
-// mpiexec). Cases are dealt round-robin by the runner (case id % size == rank); rank 0
+// mpiexec). Cases are dealt by the runner (DealCases: round-robin over a fixed shuffle); rank 0
 // gathers the results and writes the table.
 #include "scole/sweep/communicator.hpp"
 

@@ -16,6 +16,7 @@
 #include <fstream>
 #include <mutex>
 #include <optional>
+#include <random>
 #include <sstream>
 #include <thread>
 
@@ -119,6 +120,25 @@ struct Runner {
   }
 };
 
+}  // namespace
+
+std::vector<int> DealCases(int cases, int ranks) {
+  // Round-robin over a fixed shuffle of the cases (Fisher-Yates on mt19937's specified output
+  // stream: the same on every rank and every machine), so that each rank gets cases/ranks of
+  // them (+-1) and a grid whose fastest axis has a multiple of `ranks` values does not put all
+  // cases of one value (say, the expensive actuation scheme) on one rank.
+  std::vector<int> order(static_cast<std::size_t>(cases));
+  for (int i = 0; i < cases; ++i) order[static_cast<std::size_t>(i)] = i;
+  std::mt19937 gen(20261213u);
+  for (int i = cases - 1; i > 0; --i)
+    std::swap(order[static_cast<std::size_t>(i)], order[static_cast<std::size_t>(gen() % static_cast<unsigned>(i + 1))]);
+  std::vector<int> rank(static_cast<std::size_t>(cases));
+  for (int p = 0; p < cases; ++p) rank[static_cast<std::size_t>(order[static_cast<std::size_t>(p)])] = p % std::max(1, ranks);
+  return rank;
+}
+
+namespace {
+
 std::string CsvCell(const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string q = "\"";
@@ -134,8 +154,9 @@ std::vector<CaseResult> RunSweepCases(const SweepSpec& spec, const SweepOptions&
     fs::remove(fs::path(options.out_dir) / "sweep.csv", ec);
   }
   std::vector<const SweepCase*> mine;
-  for (const auto& c : spec.cases)
-    if (c.id % options.ranks == options.rank) mine.push_back(&c);
+  const std::vector<int> rank_of = DealCases(static_cast<int>(spec.cases.size()), options.ranks);
+  for (std::size_t i = 0; i < spec.cases.size(); ++i)
+    if (rank_of[i] == options.rank) mine.push_back(&spec.cases[i]);
   std::vector<std::optional<CaseResult>> slots(mine.size());
   Runner runner{spec, options, {}};
   std::atomic<std::size_t> next{0};

@@ -127,6 +127,31 @@ TEST_F(sweep_Spec, MistakesNameTheLineAndWhatIsAllowed) {
   EXPECT_NE(ErrorOf("base: base.yaml\n").find("no cases"), std::string::npos);
 }
 
+TEST(sweep_Deal, EveryRankGetsItsShareAndGridsAreMixed) {
+  for (int ranks : {1, 2, 3, 7}) {
+    for (int cases : {0, 1, 5, 40, 301}) {
+      const std::vector<int> r = DealCases(cases, ranks);
+      ASSERT_EQ(static_cast<int>(r.size()), cases);
+      std::vector<int> count(ranks, 0);
+      for (int k : r) {
+        ASSERT_GE(k, 0);
+        ASSERT_LT(k, ranks);
+        ++count[k];
+      }
+      for (int c : count) EXPECT_LE(std::abs(c - cases / ranks), 1) << cases << " cases on " << ranks;
+      EXPECT_EQ(r, DealCases(cases, ranks)) << "the same on every rank";
+    }
+  }
+  // A grid of 20 x 2 (the fastest axis: two actuation schemes) on 2 ranks: round-robin by id
+  // would give rank 0 every case of the first scheme; the deal gives each rank both. Bounds:
+  // a fair shuffle puts 10 +- 2.3 (hypergeometric) there; 3..17 is three standard deviations.
+  const std::vector<int> r = DealCases(40, 2);
+  int first_scheme_on_rank0 = 0;
+  for (int i = 0; i < 40; i += 2) first_scheme_on_rank0 += r[i] == 0;
+  EXPECT_GT(first_scheme_on_rank0, 2);
+  EXPECT_LT(first_scheme_on_rank0, 18);
+}
+
 TEST(sweep_Results, EncodeDecodeRoundTrip) {
   std::vector<CaseResult> r(2);
   r[0].id = 3;

@@ -27,12 +27,16 @@ struct SweepOptions {
   int jobs = 1;          ///< worker threads
   bool hdf5 = false;     ///< each case also writes results.h5
   bool resume = false;   ///< skip cases whose summary.json exists and whose config.yaml matches
-  int rank = 0;          ///< this process's share: the cases with id % ranks == rank
+  int rank = 0;          ///< this process's share: the cases DealCases gives it
   int ranks = 1;
   const std::atomic<int>* stop = nullptr;  ///< non-zero: finish no further case
   /// Called (under a lock) after each case of this process: cases done, cases of this process.
   std::function<void(int done, int total)> on_case_done;
 };
+
+/// The rank of each case (by position in the sweep): round-robin over a fixed shuffle, so
+/// every rank gets cases/ranks (+-1) and the grid's structure does not decide who runs what.
+std::vector<int> DealCases(int cases, int ranks);
 
 /// Runs this process's cases; returns their results in case order. Cases interrupted by a stop
 /// are left out. Rank 0 first removes an earlier DIR/sweep.csv.
