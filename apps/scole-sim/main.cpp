@@ -223,8 +223,15 @@ int RunSweep(const std::vector<std::string>& args, int* argc, char*** argv) {
   options.rank = world->rank();
   options.ranks = world->size();
   options.stop = &stop;
-  options.on_case_done = [&bar](int done, int total) {
-    bar.Update(static_cast<double>(done) / total, Format("%.0f of %.0f cases", done, total));
+  // Over MPI the cases are handed out as ranks become free (null: one process, static).
+  const auto schedule = world->Schedule(static_cast<int>(spec.cases.size()), &stop);
+  options.source = schedule.get();
+  options.on_case_done = [&](int done, int total) {
+    if (world->cases_started() >= 0)  // rank 0 of an MPI sweep: how far the whole sweep is
+      bar.Update(static_cast<double>(world->cases_started()) / total,
+                 Format("%.0f of %.0f cases started", world->cases_started(), total));
+    else
+      bar.Update(static_cast<double>(done) / total, Format("%.0f of %.0f cases", done, total));
   };
   std::vector<scole::sweep::CaseResult> mine;
   try {

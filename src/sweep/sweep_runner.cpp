@@ -153,41 +153,56 @@ std::vector<CaseResult> RunSweepCases(const SweepSpec& spec, const SweepOptions&
     std::error_code ec;
     fs::remove(fs::path(options.out_dir) / "sweep.csv", ec);
   }
-  std::vector<const SweepCase*> mine;
-  const std::vector<int> rank_of = DealCases(static_cast<int>(spec.cases.size()), options.ranks);
-  for (std::size_t i = 0; i < spec.cases.size(); ++i)
-    if (rank_of[i] == options.rank) mine.push_back(&spec.cases[i]);
-  std::vector<std::optional<CaseResult>> slots(mine.size());
-  Runner runner{spec, options, {}};
+  const int n = static_cast<int>(spec.cases.size());
+  std::vector<int> mine;  // the static share (positions), when there is no source
+  if (!options.source) {
+    const std::vector<int> rank_of = DealCases(n, options.ranks);
+    for (int i = 0; i < n; ++i)
+      if (rank_of[static_cast<std::size_t>(i)] == options.rank) mine.push_back(i);
+  }
   std::atomic<std::size_t> next{0};
+  auto next_case = [&]() -> int {
+    if (options.source) return options.source->Next();
+    const std::size_t k = next++;
+    return k < mine.size() ? mine[k] : -1;
+  };
+  const int total = options.source ? n : static_cast<int>(mine.size());
+  std::vector<std::optional<CaseResult>> slots(spec.cases.size());
+  Runner runner{spec, options, {}};
   std::mutex done_lock;
   int done = 0;
   std::exception_ptr bug;  // the first unexpected exception of a worker, rethrown after the join
   std::atomic<bool> failed{false};
+  std::atomic<int> finished{0};  // workers that have returned
   auto work = [&] {
     sim::BuildCache cache;  // this worker's: cases that share a model build it once
-    for (std::size_t i = next++; i < mine.size(); i = next++) {
-      if ((options.stop && options.stop->load() != 0) || failed) return;
+    for (int i = next_case(); i >= 0; i = next_case()) {
+      if ((options.stop && options.stop->load() != 0) || failed) break;
       CaseResult r;
       try {
-        r = runner.Run(*mine[i], cache);
+        r = runner.Run(spec.cases[static_cast<std::size_t>(i)], cache);
       } catch (...) {
         const std::lock_guard<std::mutex> g(done_lock);
         if (!bug) bug = std::current_exception();
         failed = true;
-        return;
+        break;
       }
-      if (r.status == sim::RunStatus::kInterrupted) return;
-      slots[i] = std::move(r);
+      if (r.status == sim::RunStatus::kInterrupted) break;
+      slots[static_cast<std::size_t>(i)] = std::move(r);
       const std::lock_guard<std::mutex> g(done_lock);
       ++done;
-      if (options.on_case_done) options.on_case_done(done, static_cast<int>(mine.size()));
+      if (options.on_case_done) options.on_case_done(done, total);
     }
+    ++finished;
   };
-  const int threads = std::max(1, std::min<int>(options.jobs, static_cast<int>(mine.size())));
+  // Static: the main thread is one of the workers. Dynamic: it serves the source meanwhile.
+  const int threads = options.source ? std::max(1, options.jobs) : std::max(1, std::min(options.jobs, total));
   std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
+  for (int t = options.source ? 0 : 1; t < threads; ++t) pool.emplace_back(work);
+  if (options.source)
+    options.source->Serve([&] { return finished.load() == threads; });
+  else
+    work();
   for (auto& t : pool) t.join();
   if (bug) std::rethrow_exception(bug);
   std::vector<CaseResult> results;

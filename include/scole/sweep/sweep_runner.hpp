@@ -22,13 +22,27 @@ struct CaseResult {
   bool resumed = false;             ///< finished before (--resume), not run again
 };
 
+/// Where a process's worker threads take their next case (by position in the sweep): the
+/// dynamic schedule of an MPI sweep (communicator.hpp). Next() is thread-safe and may block;
+/// Serve() runs on the process's main thread while the workers run (only it talks to the other
+/// ranks) and returns once `workers_done()` is true.
+class CaseSource {
+ public:
+  virtual ~CaseSource() = default;
+  virtual int Next() = 0;  ///< the next case's position, or -1: none left for this process
+  virtual void Serve(const std::function<bool()>& workers_done) = 0;
+};
+
 struct SweepOptions {
   std::string out_dir;   ///< DIR: DIR/case-NNNN/, DIR/sweep.csv
   int jobs = 1;          ///< worker threads
   bool hdf5 = false;     ///< each case also writes results.h5
   bool resume = false;   ///< skip cases whose summary.json exists and whose config.yaml matches
-  int rank = 0;          ///< this process's share: the cases DealCases gives it
+  int rank = 0;          ///< without a source, this process's share: the cases DealCases gives it
   int ranks = 1;
+  /// Null: the static share above, the main thread one of the `jobs` workers. Otherwise cases
+  /// come from the source, on `jobs` worker threads, while the main thread serves it.
+  CaseSource* source = nullptr;
   const std::atomic<int>* stop = nullptr;  ///< non-zero: finish no further case
   /// Called (under a lock) after each case of this process: cases done, cases of this process.
   std::function<void(int done, int total)> on_case_done;
@@ -38,7 +52,7 @@ struct SweepOptions {
 /// every rank gets cases/ranks (+-1) and the grid's structure does not decide who runs what.
 std::vector<int> DealCases(int cases, int ranks);
 
-/// Runs this process's cases; returns their results in case order. Cases interrupted by a stop
+/// Runs this process's cases; returns their results in case order (static or dynamic). Cases interrupted by a stop
 /// are left out. Rank 0 first removes an earlier DIR/sweep.csv.
 std::vector<CaseResult> RunSweepCases(const SweepSpec& spec, const SweepOptions& options);
 
