@@ -24,10 +24,12 @@ scole_module(fe SOURCES fe/beam_element.cpp fe/mesh.cpp fe/assembly.cpp fe/modal
              DEPS scole::core)
 target_include_directories(scole_fe SYSTEM PRIVATE ${SCOLE_SPECTRA_INCLUDE})
 scole_module(integrate SOURCES integrate/cvode_integrator.cpp integrate/compiled_vector_ops.cpp
+                                integrate/compiled_dense_ops.cpp
              DEPS scole::core PRIVATE_DEPS SUNDIALS::cvode SUNDIALS::nvecserial
                   SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint)
-# Bit-identical to the library's serial vector arithmetic: no contractions into FMAs.
-set_source_files_properties(integrate/compiled_vector_ops.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# Bit-identical to the library's vector and dense-matrix arithmetic: no contractions into FMAs.
+set_source_files_properties(integrate/compiled_vector_ops.cpp integrate/compiled_dense_ops.cpp
+                            PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 scole_module(model SOURCES model/spacecraft.cpp model/statics.cpp model/modes.cpp
              DEPS scole::fe)
 scole_module(dynamics SOURCES dynamics/inertia_integrals.cpp dynamics/flexible_body.cpp dynamics/nonlinear_free.cpp dynamics/nonlinear_lab.cpp dynamics/linearize.cpp dynamics/first_order.cpp

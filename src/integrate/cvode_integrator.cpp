@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "integrate/compiled_dense_ops.hpp"
 #include "integrate/compiled_vector_ops.hpp"
 #include "scole/core/error.hpp"
 
@@ -138,6 +139,9 @@ struct CvodeIntegrator::Impl {
     } else if (o.method == Method::kBdf) {
       A = SUNDenseMatrix(n, n, ctx);
       LS = SUNLinSol_Dense(y, A, ctx);
+      if (!A || !LS) throw NumericalError("CVODE allocation failed", "CV_MEM_FAIL");
+      detail::InstallCompiledDenseOps(A);  // the library's dense LU, compiled here
+      detail::InstallCompiledDenseSolver(LS);
       Check(CVodeSetLinearSolver(mem, LS, A), "CVodeSetLinearSolver");
       if (s.HasJacobian()) Check(CVodeSetJacFn(mem, &Jac), "CVodeSetJacFn");
     } else {

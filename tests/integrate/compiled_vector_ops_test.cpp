@@ -1,6 +1,6 @@
 // The serial N_Vector arithmetic compiled here (src/integrate/compiled_vector_ops.cpp) against
 // the library's own: every replaced operation, every special case of N_VLinearSum, aliasing,
-// and whole CVODE integrations. Tolerance: none. The operations are the library's element
+// and whole CVODE integrations (BDF with the compiled dense LU too). Tolerance: none. The operations are the library's element
 // by element and in the same order, so results must be bit-identical; any difference in an
 // integration (a step count, a last bit of a state) would show a changed operation.
 #include <cvode/cvode.h>
@@ -16,6 +16,7 @@
 #include <random>
 #include <vector>
 
+#include "integrate/compiled_dense_ops.hpp"
 #include "integrate/compiled_vector_ops.hpp"
 
 namespace {
@@ -242,6 +243,10 @@ RunResult Integrate(bool compiled, int method) {
   if (method == CV_BDF) {
     A = SUNDenseMatrix(n, n, ctx);
     LS = SUNLinSol_Dense(y, A, ctx);
+    if (compiled) {  // and the dense matrix and LU (compiled_dense_ops.hpp)
+      scole::integrate::detail::InstallCompiledDenseOps(A);
+      scole::integrate::detail::InstallCompiledDenseSolver(LS);
+    }
     CVodeSetLinearSolver(mem, LS, A);
   } else {
     NLS = SUNNonlinSol_FixedPoint(y, 0, ctx);
