@@ -33,9 +33,10 @@ int ExitCode(RunStatus s, int signal_number) {
   return 3;
 }
 
-std::string CaseConfigText(const std::string& config, const std::vector<io::ConfigOverride>& overrides) {
+std::string CaseConfigText(const std::string& config, const std::vector<io::ConfigOverride>& overrides,
+                           BuildCache* cache) {
   try {
-    return PrintScenario(LoadScenario(config, overrides));
+    return PrintScenario(LoadScenario(config, overrides, cache));
   } catch (const InputError&) {
   }
   try {
@@ -159,7 +160,7 @@ RunOutcome RunCase(const RunRequest& q) {
     return finish(RunStatus::kInterrupted);
   } catch (const InputError& e) {
     o.message = e.what();
-    if (o.config_text.empty()) o.config_text = CaseConfigText(q.config, q.overrides);
+    if (o.config_text.empty()) o.config_text = CaseConfigText(q.config, q.overrides, q.cache);
     // An output directory that cannot be written cannot hold error.json either.
     if (e.key() != "-o") WriteError(q, InputErrorJson(e), o.config_text, o.message);
     return finish(RunStatus::kInputError);

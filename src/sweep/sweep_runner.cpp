@@ -92,7 +92,8 @@ struct Runner {
     r.id = c.id;
     const fs::path dir = fs::path(options.out_dir) / CaseDirName(c.id);
     if (options.resume) {
-      if (const auto summary = FinishedSummary(dir, sim::CaseConfigText(spec.base, CaseOverrides(spec, c)), options.hdf5)) {
+      if (const auto summary =
+              FinishedSummary(dir, sim::CaseConfigText(spec.base, CaseOverrides(spec, c), &cache), options.hdf5)) {
         r.resumed = true;
         r.values = ReportValues(*summary, spec.report);
         return r;

@@ -58,6 +58,7 @@ RunOutcome RunCase(const RunRequest& request);
 
 /// The resolved scenario text of `config` with `overrides`, or the merged YAML tree when it
 /// does not load (what RunCase writes as config.yaml). Never throws InputError.
-std::string CaseConfigText(const std::string& config, const std::vector<io::ConfigOverride>& overrides);
+std::string CaseConfigText(const std::string& config, const std::vector<io::ConfigOverride>& overrides,
+                           BuildCache* cache = nullptr);
 
 }  // namespace scole::sim
