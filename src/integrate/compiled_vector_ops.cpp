@@ -263,7 +263,7 @@ int ScaleAddMultiVectorArray(int nvec, int nsum, Real* a, N_Vector* X, N_Vector*
 
 // Z_j = sum_i c_i X[i][j].
 int LinearCombinationVectorArray(int nvec, int nsum, Real* c, N_Vector** X, N_Vector* Z) {
-  N_Vector column[64];
+  N_Vector column[64];  // CVODE sums at most q_max + 1 = 13 arrays
   if (nsum > 64) return -1;
   for (int j = 0; j < nvec; ++j) {
     for (int i = 0; i < nsum; ++i) column[i] = X[i][j];

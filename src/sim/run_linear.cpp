@@ -128,14 +128,12 @@ void Job::RunFirstOrder() {
         },
         N);
   // Modal forces (Fig. 8b) on the pre-maneuver flexible modes: X_q^T Q, root-sum-square.
-  const Mat Xmodes = quasi ? quasi->X()
-                           : Cached<dynamics::QuasiModal>("quasi-modal " + std::to_string(n_modes) + " " + settings +
-                                                              " (modal forces)",
-                                                          [&] {
-                                                            return std::make_shared<const dynamics::QuasiModal>(
-                                                                ii, stiff, n_modes);
-                                                          })
-                                 ->X();
+  std::shared_ptr<const dynamics::QuasiModal> modal_basis = quasi;
+  if (!modal_basis)  // full order: the pre-maneuver modes, for the modal forces only
+    modal_basis = Cached<dynamics::QuasiModal>(quasi_key + " (modal forces)", [&] {
+      return std::make_shared<const dynamics::QuasiModal>(ii, stiff, n_modes);
+    });
+  const Mat& Xmodes = modal_basis->X();
   const Mat Xf = Xmodes.bottomRows(ii.n).rightCols(Xmodes.cols() - 6);
   // Vibration energy and the map to the nodal displacements, in the integrated coordinates.
   const Mat Xq = quasi ? Mat(quasi->X().bottomRows(ii.n)) : Mat();
