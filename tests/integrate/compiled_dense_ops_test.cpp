@@ -4,32 +4,47 @@
 // whole-run comparison is in compiled_vector_ops_test.cpp, CvodeRunsAreBitIdentical).
 #include <gtest/gtest.h>
 #include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <cstring>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include "integrate/compiled_dense_ops.hpp"
+#include "sundials_context.hpp"
 
 namespace {
 
 using scole::integrate::detail::InstallCompiledDenseOps;
 using scole::integrate::detail::InstallCompiledDenseSolver;
 
-class Context {
- public:
-  Context() { SUNContext_Create(nullptr, &ctx_); }
-  ~Context() { SUNContext_Free(&ctx_); }
-  operator SUNContext() const { return ctx_; }
-
- private:
-  SUNContext ctx_ = nullptr;
-};
+using scole::integrate::testing::Context;
 
 bool SameBits(const double* a, const double* b, long n) { return std::memcmp(a, b, n * sizeof(double)) == 0; }
+
+// The same n x n problem twice: A with the library's dense LU (lib), B with ours.
+struct SolverPair {
+  SUNMatrix A, B;
+  N_Vector y;
+  SUNLinearSolver lib, ours;
+  SolverPair(SUNContext ctx, int n)
+      : A(SUNDenseMatrix(n, n, ctx)), B(SUNDenseMatrix(n, n, ctx)), y(N_VNew_Serial(n, ctx)),
+        lib(SUNLinSol_Dense(y, A, ctx)), ours(SUNLinSol_Dense(y, B, ctx)) {
+    InstallCompiledDenseOps(B);
+    InstallCompiledDenseSolver(ours);
+  }
+  ~SolverPair() {
+    N_VDestroy(y);
+    SUNLinSolFree(lib);
+    SUNLinSolFree(ours);
+    SUNMatDestroy(A);
+    SUNMatDestroy(B);
+  }
+  SolverPair(const SolverPair&) = delete;
+  SolverPair& operator=(const SolverPair&) = delete;
+};
 
 void Fill(SUNMatrix A, unsigned seed, double diagonal) {
   std::mt19937 gen(seed);
@@ -43,11 +58,8 @@ TEST(CompiledDenseOps, LuSolveIsTheLibrarys) {
   Context ctx;
   for (int n : {1, 2, 7, 40}) {
     for (double diagonal : {0.0, 3.0}) {  // 0: pivoting is exercised
-      SUNMatrix A = SUNDenseMatrix(n, n, ctx), B = SUNDenseMatrix(n, n, ctx);
-      N_Vector y = N_VNew_Serial(n, ctx);
-      SUNLinearSolver lib = SUNLinSol_Dense(y, A, ctx), ours = SUNLinSol_Dense(y, B, ctx);
-      InstallCompiledDenseOps(B);
-      InstallCompiledDenseSolver(ours);
+      SolverPair s(ctx, n);
+      auto [A, B, y, lib, ours] = std::tie(s.A, s.B, s.y, s.lib, s.ours);
       Fill(A, 5 + n, diagonal);
       Fill(B, 5 + n, diagonal);
       ASSERT_EQ(SUNLinSolSetup(lib, A), SUNLinSolSetup(ours, B));
@@ -58,11 +70,7 @@ TEST(CompiledDenseOps, LuSolveIsTheLibrarys) {
       SUNLinSolSolve(ours, B, x2, b, 0);
       EXPECT_TRUE(SameBits(NV_DATA_S(x1), NV_DATA_S(x2), n)) << "solution, n = " << n;
       EXPECT_EQ(SUNLinSolLastFlag(lib), SUNLinSolLastFlag(ours));
-      for (N_Vector v : {b, x1, x2, y}) N_VDestroy(v);
-      SUNLinSolFree(lib);
-      SUNLinSolFree(ours);
-      SUNMatDestroy(A);
-      SUNMatDestroy(B);
+      for (N_Vector v : {b, x1, x2}) N_VDestroy(v);
     }
   }
 }
@@ -70,21 +78,14 @@ TEST(CompiledDenseOps, LuSolveIsTheLibrarys) {
 TEST(CompiledDenseOps, SingularMatrixFailsAtTheSameColumn) {
   Context ctx;
   const int n = 5;
-  SUNMatrix A = SUNDenseMatrix(n, n, ctx), B = SUNDenseMatrix(n, n, ctx);
-  N_Vector y = N_VNew_Serial(n, ctx);
-  SUNLinearSolver lib = SUNLinSol_Dense(y, A, ctx), ours = SUNLinSol_Dense(y, B, ctx);
-  InstallCompiledDenseSolver(ours);
+  SolverPair s(ctx, n);
+  auto [A, B, lib, ours] = std::tie(s.A, s.B, s.lib, s.ours);
   Fill(A, 3, 2.0);
   Fill(B, 3, 2.0);
   for (int i = 0; i < n; ++i) SM_ELEMENT_D(A, i, 2) = SM_ELEMENT_D(B, i, 2) = 2 * SM_ELEMENT_D(A, i, 0);
   EXPECT_EQ(SUNLinSolSetup(lib, A), SUNLS_LUFACT_FAIL);
   EXPECT_EQ(SUNLinSolSetup(ours, B), SUNLS_LUFACT_FAIL);
   EXPECT_EQ(SUNLinSolLastFlag(lib), SUNLinSolLastFlag(ours)) << "the column without a pivot, plus one";
-  N_VDestroy(y);
-  SUNLinSolFree(lib);
-  SUNLinSolFree(ours);
-  SUNMatDestroy(A);
-  SUNMatDestroy(B);
 }
 
 TEST(CompiledDenseOps, MatrixOperationsAndClones) {

@@ -18,20 +18,13 @@
 
 #include "integrate/compiled_dense_ops.hpp"
 #include "integrate/compiled_vector_ops.hpp"
+#include "sundials_context.hpp"
 
 namespace {
 
 constexpr int kN = 37;  // odd: vectorised loops have a remainder
 
-class Context {
- public:
-  Context() { SUNContext_Create(nullptr, &ctx_); }
-  ~Context() { SUNContext_Free(&ctx_); }
-  operator SUNContext() const { return ctx_; }
-
- private:
-  SUNContext ctx_ = nullptr;
-};
+using scole::integrate::testing::Context;
 
 // The same random vectors twice: `lib` with the library's operations, `ours` with ours.
 struct Pair {
