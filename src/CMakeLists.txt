@@ -35,11 +35,13 @@ scole_module(model SOURCES model/spacecraft.cpp model/statics.cpp model/modes.cp
 scole_module(dynamics SOURCES dynamics/inertia_integrals.cpp dynamics/flexible_body.cpp dynamics/nonlinear_free.cpp dynamics/nonlinear_lab.cpp dynamics/linearize.cpp dynamics/first_order.cpp
              DEPS scole::model scole::integrate)
 scole_module(maneuver SOURCES maneuver/profile.cpp maneuver/actuation.cpp DEPS scole::model)
-scole_module(io SOURCES io/yaml_reader.cpp io/config_override.cpp io/hdf5_results.cpp io/model_file.cpp io/urdf_reader.cpp io/json.cpp
+scole_module(io SOURCES io/yaml_reader.cpp io/config_override.cpp io/csv.cpp io/hdf5_results.cpp io/model_file.cpp io/urdf_reader.cpp io/json.cpp
              DEPS scole::model PRIVATE_DEPS yaml-cpp::yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge)
-scole_module(sim SOURCES sim/scenario_file.cpp sim/scenario_print.cpp sim/run_case.cpp sim/modal_job.cpp
-                         sim/simulation_job.cpp sim/job.cpp sim/run_nonlinear.cpp sim/run_linear.cpp
-                         sim/pictures.cpp sim/picture_plots.cpp sim/build_cache.cpp
+scole_module(sim SOURCES sim/scenario_file.cpp sim/scenario_print.cpp sim/run_case.cpp sim/build_cache.cpp
+                         sim/jobs/plan.cpp sim/jobs/record.cpp sim/jobs/linearised.cpp
+                         sim/jobs/run_nonlinear.cpp sim/jobs/run_linear.cpp sim/jobs/analyses.cpp
+                         sim/jobs/summarise.cpp sim/jobs/simulation_job.cpp sim/jobs/modal_job.cpp
+                         sim/pictures/pictures.cpp sim/pictures/picture_plots.cpp
              DEPS scole::io scole::dynamics scole::maneuver
              PRIVATE_DEPS yaml-cpp::yaml-cpp scole::render)
 if(SCOLE_HAVE_HDF5)

@@ -1,4 +1,4 @@
-// results.h5: the CSV tables and summary.json of a run in one HDF5 file, built in memory with
+// results.h5: the tables (their doubles, not their CSV text) and summary.json of a run in one HDF5 file, built in memory with
 // the core driver (no backing store) and returned as bytes, so that it is written like every
 // other result (io::AtomicOutputs: staged, renamed when complete).
 #include "scole/io/hdf5_results.hpp"
@@ -6,7 +6,6 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
-#include <sstream>
 
 #include "scole/core/error.hpp"
 
@@ -39,40 +38,6 @@ void Check(herr_t status, const char* what) {
   if (status < 0) throw NumericalError(std::string("HDF5: ") + what + " failed", "HDF5");
 }
 
-std::vector<std::string> SplitCsvLine(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (c == '"') {
-      if (quoted && i + 1 < line.size() && line[i + 1] == '"') {
-        cell += '"';
-        ++i;
-      } else {
-        quoted = !quoted;
-      }
-    } else if (c == ',' && !quoted) {
-      cells.push_back(cell);
-      cell.clear();
-    } else if (c != '\r') {
-      cell += c;
-    }
-  }
-  cells.push_back(cell);
-  return cells;
-}
-
-double Cell(const std::string& s) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(s, &used);
-    return used == s.size() ? v : std::numeric_limits<double>::quiet_NaN();
-  } catch (const std::exception&) {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-}
-
 void WriteString(hid_t file, const std::string& name, const std::string& text) {
   const Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "H5Tcopy");
   Check(H5Tset_size(type, text.empty() ? 1 : text.size()), "H5Tset_size");
@@ -93,22 +58,18 @@ void WriteColumnsAttribute(hid_t set, const std::vector<std::string>& columns) {
   Check(H5Awrite(attr, type, p.data()), "H5Awrite");
 }
 
-void WriteTable(hid_t file, const std::string& name, const std::string& csv) {
-  std::istringstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> columns = SplitCsvLine(line);
-  std::vector<double> data;
-  hsize_t rows = 0;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::vector<std::string> cells = SplitCsvLine(line);
-    cells.resize(columns.size());
-    for (const auto& c : cells) data.push_back(Cell(c));
-    ++rows;
-  }
-  const hsize_t dims[2] = {rows, columns.size()};
+// A table as a rows x columns dataset of doubles (row-major; NaN past a column's end), its
+// column names in the attribute `columns`.
+void WriteTable(hid_t file, const Table& table) {
+  std::vector<std::string> columns;
+  for (const Column& c : table.columns) columns.push_back(c.Header());
+  const std::size_t rows = table.rows(), cols = table.columns.size();
+  std::vector<double> data(rows * cols, std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t k = 0; k < cols; ++k)
+    for (std::size_t i = 0; i < table.columns[k].values.size(); ++i) data[i * cols + k] = table.columns[k].values[i];
+  const hsize_t dims[2] = {rows, cols};
   const Handle space(H5Screate_simple(2, dims, nullptr), H5Sclose, "H5Screate_simple");
+  const std::string name = "/" + table.name;
   const Handle set(H5Dcreate2(file, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                    H5Dclose, "H5Dcreate2");
   if (!data.empty()) Check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "H5Dwrite");
@@ -119,8 +80,7 @@ void WriteTable(hid_t file, const std::string& name, const std::string& csv) {
 
 bool Hdf5Available() { return true; }
 
-std::string Hdf5ResultsImage(const std::string& summary_json,
-                             const std::vector<std::pair<std::string, std::string>>& tables) {
+std::string Hdf5ResultsImage(const std::string& summary_json, const std::vector<Table>& tables) {
   // The serial HDF5 library is one state per process, not thread-safe (sweep cases run on
   // threads), and an in-memory file's name may be open only once at a time.
   static std::mutex hdf5;
@@ -129,11 +89,7 @@ std::string Hdf5ResultsImage(const std::string& summary_json,
   Check(H5Pset_fapl_core(fapl, 1 << 20, 0), "H5Pset_fapl_core");  // in memory, no backing file
   const Handle file(H5Fcreate("results.h5", H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose, "H5Fcreate");
   WriteString(file, "/summary.json", summary_json);
-  for (const auto& [name, csv] : tables) {
-    const std::string stem = name.size() > 4 && name.compare(name.size() - 4, 4, ".csv") == 0
-                                 ? name.substr(0, name.size() - 4) : name;
-    WriteTable(file, "/" + stem, csv);
-  }
+  for (const Table& t : tables) WriteTable(file, t);
   Check(H5Fflush(file, H5F_SCOPE_GLOBAL), "H5Fflush");
   const ssize_t size = H5Fget_file_image(file, nullptr, 0);
   if (size < 0) throw NumericalError("HDF5: H5Fget_file_image failed", "HDF5");
@@ -147,7 +103,7 @@ std::string Hdf5ResultsImage(const std::string& summary_json,
 
 bool Hdf5Available() { return false; }
 
-std::string Hdf5ResultsImage(const std::string&, const std::vector<std::pair<std::string, std::string>>&) {
+std::string Hdf5ResultsImage(const std::string&, const std::vector<Table>&) {
   throw InputError({"--hdf5", 0, 0}, "", "this scole-sim was built without HDF5", "",
                    "install libhdf5-dev and configure again, or leave out --hdf5");
 }

@@ -7,6 +7,7 @@
 
 #include "io/yaml_reader.hpp"
 #include "scole/core/error.hpp"
+#include "scole/io/csv.hpp"
 #include "scole/io/hdf5_results.hpp"
 #include "scole/io/json.hpp"
 #include "scole/sim/modal_job.hpp"
@@ -52,10 +53,11 @@ std::string CaseConfigText(const std::string& config, const std::vector<io::Conf
 
 namespace {
 
-/// The job's files and report.
+/// The job's results: summary.json's text, the tables, the other files, the report.
 struct JobOutput {
   std::string summary, report;
-  std::vector<std::pair<std::string, std::string>> files;  // summary.json first
+  std::vector<Table> tables;
+  std::vector<std::pair<std::string, std::string>> files;
 };
 
 JobOutput RunJob(const Scenario& scenario, const ProgressFn& progress, const std::atomic<int>* stop,
@@ -68,15 +70,15 @@ JobOutput RunJob(const Scenario& scenario, const ProgressFn& progress, const std
     };
     SimulationJobResult r = RunSimulationJob(scenario, hook, cache);
     o.summary = r.summary.Dump();
-    o.files = {{"summary.json", o.summary}, {"history.csv", std::move(r.history_csv)}};
-    for (auto& f : r.files) o.files.push_back(std::move(f));  // matrices, tables, pictures
+    o.tables = std::move(r.tables);
+    o.files = std::move(r.files);  // matrices, pictures
     o.report = std::move(r.report);
   } else {
     ModalJobResult r = RunModalJob(scenario);
     if (stop && stop->load() != 0) throw Interrupted();
     o.summary = r.summary.Dump();
-    o.files = {{"summary.json", o.summary}, {"modes.csv", std::move(r.modes_csv)}};
-    for (auto& f : r.files) o.files.push_back(std::move(f));  // mode pictures
+    o.tables = std::move(r.tables);
+    o.files = std::move(r.files);  // mode pictures
     o.report = std::move(r.report);
   }
   return o;
@@ -89,14 +91,6 @@ io::Json ErrorJson(RunStatus s, const std::string& message) {
   j["exit_code"] = ExitCode(s);
   j["message"] = message;
   return j;
-}
-
-/// results.h5: the job's CSV tables and its summary.
-std::string Hdf5Of(const JobOutput& job) {
-  std::vector<std::pair<std::string, std::string>> tables;
-  for (const auto& [name, text] : job.files)
-    if (name.size() > 4 && name.compare(name.size() - 4, 4, ".csv") == 0) tables.emplace_back(name, text);
-  return io::Hdf5ResultsImage(job.summary, tables);
 }
 
 io::Json InputErrorJson(const InputError& e) {
@@ -146,7 +140,11 @@ RunOutcome RunCase(const RunRequest& q) {
     JobOutput job = RunJob(scenario, q.progress, q.stop, q.cache);
     if (!q.out_dir.empty()) {
       io::AtomicOutputs out(q.out_dir);
-      if (q.hdf5 || (scenario.pictures && scenario.pictures->hdf5)) out.Add("results.h5", Hdf5Of(job));  // before the tables are moved out of `job`
+      // The tables twice from the same doubles: CSV text, and (asked for) HDF5 at full precision.
+      if (q.hdf5 || (scenario.pictures && scenario.pictures->hdf5))
+        out.Add("results.h5", io::Hdf5ResultsImage(job.summary, job.tables));
+      out.Add("summary.json", job.summary);
+      for (const Table& t : job.tables) out.Add(t.name + ".csv", io::CsvText(t));
       for (auto& [name, text] : job.files) out.Add(name, std::move(text));
       if (q.write_config) out.Add("config.yaml", o.config_text);
       out.Commit();

@@ -1,5 +1,6 @@
-// io::Hdf5ResultsImage: the bytes are an HDF5 file holding summary.json's text and each CSV
-// table as a [rows x columns] dataset of doubles with its header as the `columns` attribute.
+// io::Hdf5ResultsImage: the bytes are an HDF5 file holding summary.json's text and each results
+// table as a [rows x columns] dataset of its doubles (full precision: not the CSV's rounded
+// text) with its header cells as the `columns` attribute.
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "io_test_util.hpp"
+#include "scole/io/csv.hpp"
 #include "scole/io/hdf5_results.hpp"
 
 namespace scole::io {
@@ -20,8 +22,16 @@ class io_Hdf5 : public test::ScratchDir {};
 TEST_F(io_Hdf5, TablesAndSummaryReadBack) {
   ASSERT_TRUE(Hdf5Available());
   const std::string summary = "{\n  \"energy\": {\"final\": 0.25}\n}\n";
-  const std::string image = Hdf5ResultsImage(
-      summary, {{"history.csv", "time [s],\"a, b\",c\n0,1.5,\n0.01,-2,3e-3\n"}});
+  // 1/3 and pi print as 0.333333 and 3.14159 in a "%.6g" column: HDF5 must hold the doubles.
+  Table t;
+  t.name = "history";
+  t.Add("time", "s", "%.6g").values = {0, 0.01};
+  t.Add("a, b", "", "%.6g").values = {1.0 / 3, -2};
+  Column& c = t.Add("c", "");
+  c.values = {std::nan(""), 3.14159265358979323846};
+  c.blank_nan = true;
+  EXPECT_EQ(CsvText(t), "time [s],a, b,c\n0,0.333333,\n0.01,-2,3.1415927\n");
+  const std::string image = Hdf5ResultsImage(summary, {t});
   ASSERT_GT(image.size(), 8u);
   EXPECT_EQ(image.substr(0, 8), std::string("\x89HDF\r\n\x1a\n", 8));  // the HDF5 signature
   const std::string path = (dir_ / "results.h5").string();
@@ -40,11 +50,11 @@ TEST_F(io_Hdf5, TablesAndSummaryReadBack) {
   std::vector<double> v(6);
   ASSERT_GE(H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
   EXPECT_EQ(v[0], 0);
-  EXPECT_EQ(v[1], 1.5);
+  EXPECT_EQ(v[1], 1.0 / 3);  // bit for bit
   EXPECT_TRUE(std::isnan(v[2]));  // an empty cell
   EXPECT_EQ(v[3], 0.01);
   EXPECT_EQ(v[4], -2);
-  EXPECT_EQ(v[5], 3e-3);
+  EXPECT_EQ(v[5], 3.14159265358979323846);
 
   const hid_t attr = H5Aopen(set, "columns", H5P_DEFAULT);
   ASSERT_GE(attr, 0);
@@ -52,7 +62,7 @@ TEST_F(io_Hdf5, TablesAndSummaryReadBack) {
   std::vector<char*> names(3);
   ASSERT_GE(H5Aread(attr, type, names.data()), 0);
   EXPECT_STREQ(names[0], "time [s]");
-  EXPECT_STREQ(names[1], "a, b");  // a quoted CSV cell
+  EXPECT_STREQ(names[1], "a, b");
   EXPECT_STREQ(names[2], "c");
   const hid_t aspace = H5Aget_space(attr);
   H5Dvlen_reclaim(type, aspace, H5P_DEFAULT, names.data());

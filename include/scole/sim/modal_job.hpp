@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "scole/core/table.hpp"
 #include "scole/io/json.hpp"
 #include "scole/sim/scenario.hpp"
 
@@ -13,7 +14,7 @@ namespace scole::sim {
 
 struct ModalJobResult {
   io::Json summary;       ///< summary.json (keys in docs/results.md)
-  std::string modes_csv;  ///< modes.csv
+  std::vector<Table> tables;  ///< "modes" (modes.csv, and in results.h5)
   std::string report;     ///< the console tables
   /// With an `output:` section: the mode-shape pictures (MakeModePictures), name -> PNG bytes.
   std::vector<std::pair<std::string, std::string>> files;

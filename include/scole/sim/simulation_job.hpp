@@ -8,17 +8,20 @@
 #include <utility>
 #include <vector>
 
+#include "scole/core/table.hpp"
 #include "scole/io/json.hpp"
 #include "scole/sim/scenario.hpp"
 
 namespace scole::sim {
 
 struct SimulationJobResult {
-  io::Json summary;         ///< summary.json (docs/results.md)
-  std::string history_csv;  ///< history.csv
-  std::string report;
+  io::Json summary;          ///< summary.json (docs/results.md)
+  /// history (first), eigen-history, force-distribution: written as <name>.csv and into
+  /// results.h5 (docs/results.md).
+  std::vector<Table> tables;
+  std::string report;        ///< the console report
   /// The run's other files, name -> content: matrices-t<time>-<name>.mtx (Matrix Market),
-  /// eigen-history.csv, force-distribution.csv, the pictures (PNG bytes, ParaView XML).
+  /// the pictures (PNG bytes, ParaView XML).
   std::vector<std::pair<std::string, std::string>> files;
 };
 

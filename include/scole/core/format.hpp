@@ -1,12 +1,16 @@
 #pragma once
-// printf-style formatting of one number (private to src/sim). The "%.Ng" of the results
-// tables goes through std::to_chars (the same characters as printf, C++17 [charconv]: "as if
-// by printf in the C locale", several times faster: a run writes ~10^4 numbers).
+/// @file format.hpp
+/// printf-style formatting of one number, as the results tables and reports print them.
+/// "%.Ng" goes through std::to_chars (the same characters as printf, C++17 [charconv]: "as if
+/// by printf in the C locale", several times faster: a run writes ~10^4 numbers); any other
+/// conversion through snprintf.
 #include <charconv>
 #include <cstdio>
 #include <string>
 
-namespace scole::sim::detail {
+namespace scole {
+
+/// `v` formatted by the printf conversion `f` (one conversion, e.g. "%.8g", "%12.4f").
 inline std::string Fmt(const char* f, double v) {
   char b[64];
   if (f[0] == '%' && f[1] == '.' && f[2] >= '1' && f[2] <= '9') {
@@ -21,4 +25,5 @@ inline std::string Fmt(const char* f, double v) {
   std::snprintf(b, sizeof b, f, v);
   return b;
 }
-}  // namespace scole::sim::detail
+
+}  // namespace scole

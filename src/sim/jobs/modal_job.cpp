@@ -1,0 +1,240 @@
+// The structural job: mass properties, the static equilibrium under gravity (laboratory) and
+// the natural modes, each beside the paper's values.
+#include "scole/sim/modal_job.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <sstream>
+
+#include "scole/core/format.hpp"
+#include "scole/model/modes.hpp"
+#include "scole/model/statics.hpp"
+#include "scole/sim/pictures.hpp"
+
+namespace scole::sim {
+namespace {
+
+constexpr double kDeg = 180 / std::numbers::pi;
+const char* const kAxes[3] = {"x", "y", "z"};
+
+double PercentDiff(double model, double paper) {
+  return paper != 0 ? 100.0 * (model - paper) / paper : std::nan("");
+}
+
+// A row "name  model  paper  diff%" for the console.
+std::string Row(const std::string& name, double model, std::optional<double> paper, const char* f = "%12.5f") {
+  std::string s = name;
+  s.resize(28, ' ');
+  s += Fmt(f, model);
+  if (paper) {
+    s += Fmt(f, *paper);
+    const double d = PercentDiff(model, *paper);
+    s += std::isfinite(d) ? Fmt("%9.2f %%", d) : std::string("        -");
+  }
+  return s + "\n";
+}
+
+std::optional<double> Component(const std::optional<Vec3>& v, int i) {
+  return v ? std::optional<double>((*v)[i]) : std::nullopt;
+}
+
+Vec3 JointPoint(const Scenario& s, const model::Spacecraft& sc) {
+  if (sc.suspended()) return sc.pivot();
+  if (s.model.suspension) return s.model.FindPoint(s.model.suspension->joint.point)->x;
+  return Vec3::Zero();
+}
+
+void ModelJson(const Scenario& s, const model::Spacecraft& sc, io::Json& j) {
+  j["units"] = s.model.units.name;
+  j["scenario"] = s.file;
+  j["environment"] = ToString(s.environment.type);
+  io::Json& jm = j["model"];
+  jm["name"] = s.model.name;
+  jm["file"] = s.model_file;
+  jm["nodes"] = sc.mesh().num_nodes();
+  jm["elements"] = static_cast<int>(sc.mesh().elements.size());
+  jm["dof"] = sc.num_hybrid();
+  jm["refinement"] = s.model.refinement;
+}
+
+// The mass properties (undeformed; the cable apart), about the joint B.
+void MassProperties(const Scenario& s, const model::Spacecraft& sc, const PaperReference* ref, std::ostringstream& rep,
+                    io::Json& j) {
+  const model::MassProperties mp = sc.Mass();
+  const Vec3 joint = JointPoint(s, sc);
+  const Mat3 I_joint = mp.InertiaAbout(joint);
+  const std::string& L = s.model.units.length;
+  const std::string& Mu = s.model.units.mass;
+  rep << "\nMass properties (undeformed; cable apart)       model       paper     diff\n";
+  rep << Row("total mass [" + Mu + "]", mp.mass, ref ? ref->total_mass : std::nullopt);
+  for (int i = 0; i < 3; ++i)
+    rep << Row(std::string("center of mass ") + kAxes[i] + " [" + L + "]", mp.center_of_mass[i],
+               ref ? Component(ref->center_of_mass, i) : std::nullopt);
+  const char* comp[6][2] = {{"xx", "00"}, {"yy", "11"}, {"zz", "22"}, {"xy", "01"}, {"xz", "02"}, {"yz", "12"}};
+  for (const auto& c : comp) {
+    const int r = c[1][0] - '0', k = c[1][1] - '0';
+    rep << Row(std::string("I_B ") + c[0] + " [" + Mu + "-" + L + "^2]", I_joint(r, k),
+               ref && ref->inertia_about_joint ? std::optional<double>((*ref->inertia_about_joint)(r, k)) : std::nullopt,
+               "%12.4f");
+  }
+  io::Json& jp = j["mass_properties"];
+  jp["total_mass"] = mp.mass;
+  jp["center_of_mass"] = mp.center_of_mass;
+  jp["inertia_about_com"] = Mat(mp.inertia_com);
+  jp["joint"] = joint;
+  jp["inertia_about_joint"] = Mat(I_joint);
+  jp["inertia_about_origin"] = Mat(mp.InertiaAbout(Vec3::Zero()));
+  io::Json& parts = jp["parts"];
+  for (const auto& g : sc.groups()) {
+    const model::MassProperties pg = sc.MassOfGroup(g);
+    if (pg.mass <= 0) continue;
+    parts[g]["mass"] = pg.mass;
+    parts[g]["center_of_mass"] = pg.center_of_mass;
+  }
+}
+
+// The axial force range of each member group (tension +).
+void AxialForces(const Scenario& s, const model::Spacecraft& sc, const model::GravityEquilibrium& eq,
+                 std::ostringstream& rep, io::Json& jf) {
+  std::vector<double> lo(sc.groups().size(), 1e300), hi(sc.groups().size(), -1e300);
+  for (std::size_t e = 0; e < sc.mesh().elements.size(); ++e) {
+    const auto& mem = s.model.members[sc.mesh().elements[e].member];
+    std::size_t g = 0;
+    for (std::size_t k = 0; k < sc.groups().size(); ++k)
+      if (sc.groups()[k] == mem.group) {
+        g = k;
+        break;
+      }
+    lo[g] = std::min(lo[g], eq.axial_force[e]);
+    hi[g] = std::max(hi[g], eq.axial_force[e]);
+  }
+  rep << "member axial force [" << s.model.units.force << "] (tension +)\n";
+  for (std::size_t g = 0; g < sc.groups().size(); ++g) {
+    if (lo[g] > hi[g]) continue;
+    jf[sc.groups()[g]]["min"] = lo[g];
+    jf[sc.groups()[g]]["max"] = hi[g];
+    rep << "  " << sc.groups()[g] << ": " << Fmt("%.4g", lo[g]) << " .. " << Fmt("%.4g", hi[g]) << "\n";
+  }
+}
+
+// The laboratory: the static equilibrium under gravity, and the stiffness about it.
+SpMat Statics(const Scenario& s, const model::Spacecraft& sc, const PaperReference* ref, std::ostringstream& rep,
+              io::Json& j) {
+  const model::GravityEquilibrium eq = model::SolveGravityEquilibrium(sc, s.environment.gravity);
+  model::LinearizationTerms terms;
+  terms.preload = s.modes.preload;
+  terms.rigid_gravity = s.modes.rigid_gravity;
+  terms.rotation_coupling = s.modes.rotation_coupling;
+  const SpMat K = model::LinearizedStiffness(sc, eq, terms);
+  const Vec3 d = eq.center_of_mass_sagged - eq.center_of_mass_undeformed;
+  rep << "\nStatic equilibrium under gravity (g = " << Fmt("%.5f", s.environment.gravity) << " " << s.model.units.length
+      << "/s^2)         model       paper     diff\n";
+  for (int i = 0; i < 3; ++i)
+    rep << Row(std::string("sagged center of mass ") + kAxes[i], eq.center_of_mass_sagged[i],
+               ref ? Component(ref->sagged_center_of_mass, i) : std::nullopt);
+  std::optional<Vec3> dref;
+  if (ref && ref->sagged_center_of_mass && ref->center_of_mass) dref = *ref->sagged_center_of_mass - *ref->center_of_mass;
+  for (int i = 0; i < 3; ++i) rep << Row(std::string("sag of the c.o.m. ") + kAxes[i], d[i], Component(dref, i), "%12.5f");
+  for (int i = 0; i < 3; ++i)
+    rep << Row(std::string("joint B ") + kAxes[i] + " [" + s.model.units.length + "]", eq.joint[i], std::nullopt);
+  rep << Row("tilt of the plate [deg]", eq.tilt * kDeg, std::nullopt, "%12.4f");
+  io::Json& js = j["static"];
+  js["gravity"] = eq.gravity;
+  js["center_of_mass"] = eq.center_of_mass_sagged;
+  js["center_of_mass_undeformed"] = eq.center_of_mass_undeformed;
+  js["center_of_mass_shift"] = d;
+  js["joint"] = eq.joint;
+  js["tilt_deg"] = eq.tilt * kDeg;
+  js["joint_moment"] = eq.joint_moment;
+  AxialForces(s, sc, eq, rep, js["axial_force"]);
+  return K;
+}
+
+// modes.csv, the report's frequency table and summary.json's modes.
+Table ModesTable(const model::Spacecraft& sc, const model::Modes& modes, const std::vector<double>* paper_f,
+                 bool lab, std::ostringstream& rep) {
+  rep << "\nNatural frequencies [Hz]" << (lab ? " (about the static equilibrium)" : " (free-free)")
+      << "   model       paper     diff   largest kinetic-energy share\n";
+  Table t;
+  t.name = "modes";
+  Column& number = t.Add("mode", "", "%.0f");
+  Column& freq = t.Add("frequency", "Hz");
+  Column& paper = t.Add("paper", "Hz", "%.6g");
+  Column& diff = t.Add("difference", "%", "%.4f");
+  paper.blank_nan = diff.blank_nan = true;
+  std::vector<Column*> shares;
+  for (const auto& g : sc.groups()) shares.push_back(&t.Add("KE share " + g, "-", "%.6f"));
+  for (int k = 0; k < modes.frequencies_hz.size(); ++k) {
+    const double f = modes.frequencies_hz[k];
+    std::optional<double> pf;
+    if (paper_f && k < static_cast<int>(paper_f->size())) pf = (*paper_f)[k];
+    Eigen::Index gmax = 0;
+    modes.energy_shares.col(k).maxCoeff(&gmax);
+    std::string line = Row("  mode " + std::to_string(k + 1), f, pf, "%12.4f");
+    line.pop_back();
+    rep << line << "   " << sc.groups()[gmax] << " " << Fmt("%.0f%%", 100 * modes.energy_shares(gmax, k)) << "\n";
+    number.values.push_back(k + 1);
+    freq.values.push_back(f);
+    paper.values.push_back(pf ? *pf : std::nan(""));
+    diff.values.push_back(pf ? PercentDiff(f, *pf) : std::nan(""));
+    for (Eigen::Index g = 0; g < modes.energy_shares.rows(); ++g) shares[g]->values.push_back(modes.energy_shares(g, k));
+  }
+  return t;
+}
+
+void ModesJson(const model::Spacecraft& sc, const model::Modes& modes, const PaperReference* ref,
+               const std::vector<double>* paper_f, io::Json& j) {
+  io::Json& jmodes = j["modes"];
+  jmodes["frequencies_hz"] = modes.frequencies_hz;
+  jmodes["eigenvalues"] = modes.eigenvalues;
+  io::Json& shares = jmodes["energy_shares"];
+  for (std::size_t g = 0; g < sc.groups().size(); ++g)
+    shares[sc.groups()[g]] = Vec(modes.energy_shares.row(static_cast<Eigen::Index>(g)).transpose());
+  if (paper_f) {
+    j["paper"]["source"] = ref->source;
+    j["paper"]["frequencies_hz"] = *paper_f;
+  }
+}
+
+// The mode shapes as full-DOF nodal displacements u = T x (cable included), drawn.
+std::vector<NamedFile> ModePictures(const Scenario& s, const model::Spacecraft& sc, const model::Modes& modes) {
+  std::vector<Vec> shapes;
+  std::vector<double> frequencies;
+  for (Eigen::Index k = 0; k < modes.shapes.cols(); ++k) {
+    shapes.push_back(sc.T() * modes.shapes.col(k));
+    frequencies.push_back(modes.frequencies_hz[k]);
+  }
+  return MakeModePictures(*s.pictures, sc, shapes, frequencies);
+}
+
+}  // namespace
+
+ModalJobResult RunModalJob(const Scenario& s) {
+  const bool lab = s.environment.type == EnvironmentType::kLaboratory;
+  model::BuildOptions bo;
+  bo.with_suspension = lab;
+  bo.gravity = s.environment.gravity;
+  const model::Spacecraft sc = model::Spacecraft::Build(s.model, bo);
+  const PaperReference* ref = s.reference ? &*s.reference : nullptr;
+
+  ModalJobResult out;
+  io::Json& j = out.summary;
+  ModelJson(s, sc, j);
+  std::ostringstream rep;
+  rep << "scole-sim: " << s.model.name << ", " << ToString(s.environment.type) << " (" << s.model.units.name << "), "
+      << sc.num_hybrid() << " DOFs\n";
+  if (ref) rep << "paper: " << ref->source << "\n";
+  MassProperties(s, sc, ref, rep, j);
+  const SpMat K = lab ? Statics(s, sc, ref, rep, j) : sc.K_elastic();
+  const model::Modes modes = model::ComputeModes(sc, K, s.modes.count);
+  const std::vector<double>* paper_f = ref ? (lab ? &ref->frequencies_laboratory : &ref->frequencies_space) : nullptr;
+  if (paper_f && paper_f->empty()) paper_f = nullptr;
+  out.tables.push_back(ModesTable(sc, modes, paper_f, lab, rep));
+  ModesJson(sc, modes, ref, paper_f, j);
+  if (s.pictures) out.files = ModePictures(s, sc, modes);
+  out.report = rep.str();
+  return out;
+}
+
+}  // namespace scole::sim

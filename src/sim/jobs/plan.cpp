@@ -1,0 +1,132 @@
+#include "plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace scole::sim::jobs {
+
+std::string KeyOf(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%a", v);
+  return b;
+}
+
+namespace {
+
+std::string ModelKey(const Scenario& s) {
+  return s.model_key + "\nenvironment " + ToString(s.environment.type) + " " + KeyOf(s.environment.gravity) +
+         " stiffening basis " + (s.simulation->consistent_stiffening ? "yes" : "no");
+}
+
+std::shared_ptr<const BuiltModel> BuildModel(const Scenario& s) {
+  model::Spacecraft sc = model::Spacecraft::Build(
+      s.model, {s.environment.type == EnvironmentType::kLaboratory, s.environment.gravity});
+  // About O, or B; the stiffening basis only when consistent stiffening is asked for.
+  dynamics::InertiaIntegrals ii = dynamics::ComputeInertiaIntegrals(sc, s.simulation->consistent_stiffening);
+  return std::make_shared<const BuiltModel>(BuiltModel{std::move(sc), std::move(ii)});
+}
+
+}  // namespace
+
+Built::Built(const Scenario& s, BuildCache* cache)
+    : cache_(s.model_key.empty() ? nullptr : cache), key_(cache_ ? ModelKey(s) : std::string()) {
+  model_ = cache_ ? cache_->Get<BuiltModel>(key_, [&] { return BuildModel(s); }) : BuildModel(s);
+}
+
+void Reference::Motion(double t, dynamics::ReferenceMotion& r) const {
+  const maneuver::AxisState a = At(t);
+  if (translation) {
+    r.w.setZero();
+    r.dw.setZero();
+    r.V = a.rate * e;
+    r.dV = a.accel * e;
+    return;
+  }
+  r.w = a.rate * e;
+  r.dw = a.accel * e;
+  r.V = -r.w.cross(P);  // O turns about P
+  r.dV = -r.dw.cross(P);
+}
+
+namespace {
+
+// The maneuver's profile, planned on the inertia about the axis through P (Sec. VI).
+void PlanReference(const Scenario& s, const Built& built, Plan& p) {
+  const ManeuverConfig& m = s.maneuver;
+  const model::MassProperties mp = built.spacecraft().Mass();
+  Reference& ref = p.reference;
+  ref.e = m.axis;
+  ref.P = (m.about == "center_of_mass") ? mp.center_of_mass : s.model.FindPoint(m.about)->x;
+  if (p.laboratory) ref.P = built.spacecraft().pivot();  // the joint B (placed by the model's suspension)
+  ref.translation = m.translation;
+  p.planning_inertia = m.translation ? mp.mass : m.axis.dot(mp.InertiaAbout(ref.P) * m.axis);
+  const double I = p.planning_inertia;
+  if (m.type == ManeuverConfig::Type::kBangBang) {
+    auto b = std::make_shared<const maneuver::BangBang>(I, m.angle, m.max_moment, m.actuator_rate, m.sample_period);
+    p.bang = b.get();
+    ref.profile = std::move(b);
+  } else if (m.type == ManeuverConfig::Type::kCycloid) {
+    ref.profile = std::make_shared<const maneuver::Cycloid>(I, m.angle, m.duration);
+  } else if (m.type == ManeuverConfig::Type::kTable) {
+    ref.profile = std::make_shared<const maneuver::TableProfile>(I, m.table_time, m.table_angle);
+  }
+  p.maneuver_end = ref.profile ? ref.profile->final_time() : 0.0;
+}
+
+void PlanOutputs(const SimulationConfig& c, Plan& p) {
+  p.end_time = c.duration > 0 ? c.duration : p.maneuver_end + 2.0;
+  p.steps = std::max(1, static_cast<int>(std::round(p.end_time / c.output_step)));
+  for (int i = 1; i <= p.steps; ++i) p.output_times.push_back(p.end_time * i / p.steps);
+}
+
+void PlanSolver(const SimulationConfig& c, Plan& p) {
+  p.solver.method = c.method == "adams" ? integrate::Method::kAdams : integrate::Method::kBdf;
+  p.solver.rtol = c.rtol;
+  p.solver.atol = c.atol;
+  p.solver.max_order = c.max_order;
+  p.solver.Validate();
+  p.stiffening = c.consistent_stiffening ? dynamics::Stiffening::kConsistent : dynamics::Stiffening::kConventional;
+}
+
+// The pictures that draw the deformed structure need the first-order deformation of a
+// free-space run.
+void CheckPictures(const Scenario& s, Plan& p) {
+  if (!s.pictures) return;
+  const PicturesConfig& pc = *s.pictures;
+  p.record_motion = !pc.timelapse.times.empty() || !pc.frames.times.empty() || pc.paraview;
+  if (p.record_motion && (p.nonlinear || s.environment.type != EnvironmentType::kSpace))
+    throw InputError({}, "output",
+                     "time-lapses, frames and ParaView series draw the first-order deformation of a free-space run",
+                     std::string(ToString(s.simulation->equations)) + " in " + ToString(s.environment.type),
+                     "environment.type: space with simulation.equations: first_order or quasi_modal, or plots only");
+}
+
+double AppendageSpan(const model::Spacecraft& sc) {
+  double span = 0;
+  for (int i = 0; i < sc.mesh().num_nodes(); ++i)
+    if (sc.roles()[i] == model::NodeRole::kAppendage) span = std::max(span, (sc.mesh().nodes[i] - sc.pivot()).norm());
+  return span;
+}
+
+}  // namespace
+
+Plan MakePlan(const Scenario& s, const Built& built) {
+  Plan p;
+  p.scenario = &s;
+  const SimulationConfig& c = *s.simulation;
+  p.laboratory = s.environment.type == EnvironmentType::kLaboratory;
+  p.orbit = s.environment.type == EnvironmentType::kOrbit;
+  p.nonlinear = c.equations == SimulationConfig::Equations::kNonlinear;
+  PlanReference(s, built, p);
+  PlanOutputs(c, p);
+  PlanSolver(c, p);
+  p.schemes = s.actuation.schemes;
+  if (p.schemes.empty()) p.schemes.push_back({"shuttle", maneuver::SchemeSpec::Type::kShuttle, {}});
+  CheckPictures(s, p);
+  p.span = AppendageSpan(built.spacecraft());
+  p.free_rotation = p.reference.profile && !p.reference.translation && s.environment.type == EnvironmentType::kSpace;
+  return p;
+}
+
+}  // namespace scole::sim::jobs

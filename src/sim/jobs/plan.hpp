@@ -1,0 +1,93 @@
+#pragma once
+// The simulation pipeline's values (private to src/sim/jobs):
+//   Built     the model built from a scenario (spacecraft, inertia integrals), and the cache
+//             of what else is built from it (operators, bases), shared across a worker's runs
+//   Plan      what the run will do, decided and checked before any integration (MakePlan)
+// then runs.hpp (Run*: Plan -> RunRecord), analyses.hpp (extra tables), summarise.hpp.
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scole/dynamics/first_order.hpp"
+#include "scole/dynamics/inertia_integrals.hpp"
+#include "scole/integrate/cvode_integrator.hpp"
+#include "scole/maneuver/actuation.hpp"
+#include "scole/maneuver/profile.hpp"
+#include "scole/model/spacecraft.hpp"
+#include "scole/sim/build_cache.hpp"
+#include "scole/sim/scenario.hpp"
+
+namespace scole::sim::jobs {
+
+/// A double's exact bits ("%a"), for cache keys.
+std::string KeyOf(double v);
+
+/// The spacecraft and its inertia integrals (about O, or B in the laboratory; Eqs. 9, 27).
+struct BuiltModel {
+  model::Spacecraft spacecraft;
+  dynamics::InertiaIntegrals integrals;
+};
+
+/// The built model of a scenario, and the structures built from it: with a BuildCache (a
+/// sweep worker's), each is built once per key (the model file's text, the environment, and
+/// what `what` names), else built for this run alone.
+class Built {
+ public:
+  Built(const Scenario& scenario, BuildCache* cache);
+  const model::Spacecraft& spacecraft() const { return model_->spacecraft; }
+  const dynamics::InertiaIntegrals& integrals() const { return model_->integrals; }
+  const std::shared_ptr<const BuiltModel>& shared() const { return model_; }
+  /// What `make` (returning std::shared_ptr<const T>) builds from this model; `what` names
+  /// everything else it is built from.
+  template <class T, class Make>
+  std::shared_ptr<const T> Cached(const std::string& what, Make&& make) const {
+    return cache_ ? cache_->Get<T>(key_ + '\n' + what, make) : make();
+  }
+
+ private:
+  BuildCache* cache_;  // null: nothing shared
+  std::string key_;
+  std::shared_ptr<const BuiltModel> model_;
+};
+
+/// The zero-order motion (Sec. VI): a rotation theta(t) about the body axis e through the
+/// point P, or (Eq. 61) a translation by theta(t) along e.
+struct Reference {
+  std::shared_ptr<const maneuver::RotationProfile> profile;  ///< null: no maneuver
+  Vec3 e = Vec3::UnitX(), P = Vec3::Zero();
+  bool translation = false;
+  maneuver::AxisState At(double t) const { return profile ? profile->At(t) : maneuver::AxisState{}; }
+  /// V_0, V_0', w_0, w_0' at t (body frame; O turns about P).
+  void Motion(double t, dynamics::ReferenceMotion& r) const;
+};
+
+/// What a simulation run does, decided before any integration: every cross-field check of
+/// the scenario has passed when MakePlan returns.
+struct Plan {
+  const Scenario* scenario = nullptr;  ///< what it was made from (outlives the plan)
+  bool laboratory = false, orbit = false, nonlinear = false;
+  Reference reference;
+  const maneuver::BangBang* bang = nullptr;  ///< the profile, when bang-bang
+  double planning_inertia = 0;  ///< about the axis through P (the mass, for a translation)
+  double maneuver_end = 0;      ///< [s]
+  double end_time = 0;          ///< [s]
+  int steps = 0;                ///< output intervals
+  std::vector<double> output_times;  ///< after 0, equally spaced to end_time
+  integrate::CvodeOptions solver;
+  dynamics::Stiffening stiffening = dynamics::Stiffening::kConventional;
+  /// The actuation schemes compared (one integration each); "shuttle" alone when none is set.
+  std::vector<maneuver::SchemeSpec> schemes;
+  bool record_motion = false;   ///< the pictures draw the deformed structure
+  double span = 0;              ///< the appendage's largest distance from the pivot [length]
+  /// Free-space rotations: Fig. 7's force distribution and Eq. 57's moments are reported.
+  bool free_rotation = false;
+
+  const SimulationConfig& simulation() const { return *scenario->simulation; }
+};
+
+/// Plans the run of `scenario` (which has a simulation section) on its built model. Throws
+/// InputError for a combination the run cannot do.
+Plan MakePlan(const Scenario& scenario, const Built& built);
+
+}  // namespace scole::sim::jobs

@@ -1,0 +1,58 @@
+#include "record.hpp"
+
+#include <algorithm>
+
+#include "scole/core/error.hpp"
+#include "scole/core/format.hpp"
+
+namespace scole::sim::jobs {
+
+SchemeRecorder::SchemeRecorder(const Plan& plan, const Built& built, RunRecord& record, std::size_t scheme,
+                               const ProgressFn& progress)
+    : plan_(plan), spacecraft_(built.spacecraft()), record_(record), index_(scheme), progress_(progress) {
+  Pq_ = spacecraft_.T_deform().middleCols(spacecraft_.q_offset(), spacecraft_.num_q());
+  u_full_.resize(spacecraft_.num_full());
+}
+
+RunRecord NewRecord(const Plan& plan) {
+  RunRecord r;
+  for (const maneuver::SchemeSpec& spec : plan.schemes) r.schemes.emplace_back().name = spec.name;
+  return r;
+}
+
+void SchemeRecorder::Row(double t, double vibration_energy, double total_energy, double momentum) {
+  if (first()) {
+    record_.times.push_back(t);
+    record_.total_energy.push_back(total_energy);
+    record_.momentum.push_back(momentum);
+  }
+  scheme().energy.push_back(vibration_energy);
+  if (progress_) progress_(t + index_ * plan_.end_time, plan_.end_time * plan_.schemes.size());
+}
+
+void SchemeRecorder::Track(const Vec& q_fe) {
+  // The largest elastic translation and rotation of any appendage node over the run (the
+  // equations assume both small).
+  u_full_ = Pq_ * q_fe;
+  SchemeRecord& R = scheme();
+  for (int i = 0; i < spacecraft_.mesh().num_nodes(); ++i) {
+    if (spacecraft_.roles()[i] != model::NodeRole::kAppendage) continue;
+    R.max_deflection = std::max(R.max_deflection, u_full_.segment<3>(6 * i).norm());
+    R.max_rotation = std::max(R.max_rotation, u_full_.segment<3>(6 * i + 3).norm());
+  }
+}
+
+void ThrowIfFailed(const integrate::IntegrationResult& res) {
+  if (!res.ok)
+    throw NumericalError("CVODE failed: " + res.message + " (last good time " + Fmt("%.6g", res.last_good_time) + " s)",
+                         res.flag, res.last_good_time);
+}
+
+void AddStats(integrate::CvodeStats& sum, const integrate::CvodeStats& one) {
+  sum.steps += one.steps;
+  sum.rhs_evals += one.rhs_evals;
+  sum.jac_evals += one.jac_evals;
+  sum.lin_setups += one.lin_setups;
+}
+
+}  // namespace scole::sim::jobs

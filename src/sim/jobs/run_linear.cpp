@@ -1,0 +1,275 @@
+// The first-order (perturbation) equations integrated with CVODE: in orbit and the laboratory
+// linearised from the nonlinear ones and tabulated along the reference (linearize.hpp); in free
+// space Eq. 50 at full FE order or its quasi-modal form Eq. 67 (first_order.hpp), one
+// integration per actuation scheme (actuation.hpp).
+#include <algorithm>
+#include <cmath>
+
+#include "runs.hpp"
+#include "scole/dynamics/linearize.hpp"
+#include "scole/dynamics/nonlinear_free.hpp"
+#include "scole/dynamics/nonlinear_lab.hpp"
+#include "scole/model/statics.hpp"
+
+namespace scole::sim::jobs {
+namespace {
+
+// The nonlinear equations of orbit or laboratory, bare (no loads), to be linearised, with
+// where their appendage coordinates sit and the energy of those.
+struct Linearisable {
+  std::unique_ptr<dynamics::LabModel> lab;
+  std::unique_ptr<dynamics::NonlinearLab> bare_lab;
+  std::unique_ptr<dynamics::InertiaIntegrals> projected;
+  std::unique_ptr<dynamics::NonlinearFree> bare_orbit;
+  std::function<dynamics::LinearizedMatrices(double)> at;
+  int q_at = 0, nq = 0;  // the appendage coordinates in x
+  Mat Kq, Mq;            // their stiffness and mass (vibration energy)
+  Mat Xq;                // q_FE = Xq q (empty: q are the FE coordinates)
+};
+
+void MakeLabLinearisable(const Plan& plan, const Built& built, Linearisable& L) {
+  const SimulationConfig& c = plan.simulation();
+  const model::GravityEquilibrium eqm =
+      model::SolveGravityEquilibrium(built.spacecraft(), plan.scenario->environment.gravity);
+  L.lab = std::make_unique<dynamics::LabModel>(dynamics::BuildLabModel(built.spacecraft(), eqm, {c.modes, c.cable_modes}));
+  L.bare_lab = std::make_unique<dynamics::NonlinearLab>(*L.lab, dynamics::NonlinearLabOptions{});
+  L.at = [&plan, sys = L.bare_lab.get()](double t) { return dynamics::Linearize(*sys, LabReference(plan, t)); };
+  L.q_at = L.bare_lab->n_eta() + 3;
+  L.nq = L.bare_lab->n();
+  L.Kq = Mat(L.lab->body.K_A) + L.lab->K_A_pre;
+  L.Mq = Mat(L.lab->body.M_A);
+  L.Xq = L.lab->basis;
+}
+
+void MakeOrbitLinearisable(const Plan& plan, const Built& built, Linearisable& L) {
+  const SimulationConfig& c = plan.simulation();
+  const dynamics::InertiaIntegrals& ii = built.integrals();
+  L.projected = std::make_unique<dynamics::InertiaIntegrals>(
+      c.modes > 0 ? dynamics::Project(ii, dynamics::ClampedAppendageModes(ii, c.modes)) : ii);
+  dynamics::NonlinearFreeOptions o;
+  o.earth_gm = plan.scenario->model.units.earth_gm;
+  L.bare_orbit = std::make_unique<dynamics::NonlinearFree>(*L.projected, o);
+  L.at = [&plan, sys = L.bare_orbit.get()](double t) { return dynamics::Linearize(*sys, OrbitReference(plan, t)); };
+  L.q_at = 6;
+  L.nq = L.projected->n;
+  L.Kq = Mat(L.projected->K_A);
+  L.Mq = Mat(L.projected->M_A);
+  if (c.modes > 0) L.Xq = dynamics::ClampedAppendageModes(ii, c.modes);
+}
+
+}  // namespace
+
+RunRecord RunTabulated(const Plan& plan, const Built& built, const ProgressFn& progress) {
+  // The first-order equations of the nonlinear ones (linearize.hpp), in the nonlinear model's
+  // reduced coordinates, tabulated along the rigid reference every half output step and
+  // integrated as a linear time-varying system (matrices interpolated linearly).
+  const SimulationConfig& c = plan.simulation();
+  RunRecord record = NewRecord(plan);
+  Linearisable L;
+  if (plan.laboratory) MakeLabLinearisable(plan, built, L);
+  else MakeOrbitLinearisable(plan, built, L);
+  std::vector<double> knots;
+  std::vector<dynamics::LinearizedMatrices> tab;
+  for (int i = 0; i <= 2 * plan.steps; ++i) {
+    knots.push_back(plan.end_time * i / (2 * plan.steps));
+    tab.push_back(L.at(knots.back()));
+  }
+  RecordLinearised(plan, L.at,
+                   plan.laboratory ? "Eq. 52 (linearised from Eq. 32), x = [eta | beta | q]"
+                                   : "Eq. 50 with the orbit's gravity terms (linearised from Eq. 18), x = [R_1 | beta | q]",
+                   record);
+  dynamics::TabulatedLinear sys(knots, tab);
+  record.setup_done = std::chrono::steady_clock::now();
+  const int N = sys.size() / 2;
+  record.dof = N;
+  Vec y0 = Vec::Zero(2 * N);
+  if (c.initial_mode_amplitude != 0) {  // the first clamped appendage mode, as the nonlinear runs
+    const Mat X1 = dynamics::ClampedAppendageModes(plan.laboratory ? L.lab->body : *L.projected, 1);
+    y0.segment(L.q_at, L.nq) = c.initial_mode_amplitude * X1.col(0);
+  }
+  y0.segment<3>(N + (plan.laboratory ? L.q_at - 3 : 3)) = c.initial_angular_velocity;  // beta' (relative rate)
+  auto vibration = [&](const Vec& y) {
+    const auto q = y.segment(L.q_at, L.nq), qd = y.segment(N + L.q_at, L.nq);
+    return 0.5 * q.dot(L.Kq * q) + 0.5 * qd.dot(L.Mq * qd);
+  };
+  integrate::CvodeIntegrator cv(sys, plan.solver);
+  SchemeRecorder rec(plan, built, record, 0, progress);
+  rec.Row(0, vibration(y0));
+  const integrate::IntegrationResult res = cv.Integrate(0, y0, plan.output_times, [&](double t, const Vec& y) {
+    rec.Row(t, vibration(y));
+    const Vec qr = y.segment(L.q_at, L.nq);
+    rec.Track(L.Xq.size() ? Vec(L.Xq * qr) : qr);
+  });
+  ThrowIfFailed(res);
+  AddStats(record.stats, cv.stats());
+  return record;
+}
+
+namespace {
+
+// The free-space perturbation operators of a run, built from the model and the simulation
+// settings (shared with other runs through the cache), and what the recording needs of them.
+struct FreeOperators {
+  std::shared_ptr<const void> keep_full;              // owns *full
+  const dynamics::FirstOrderFree* full = nullptr;     // Eq. 50
+  std::shared_ptr<const dynamics::QuasiModal> quasi;  // Eq. 67, when integrated
+  std::shared_ptr<const dynamics::SingleAxisLinear> single_axis;  // what is integrated
+  std::shared_ptr<const dynamics::QuasiModal> modal_basis;  // the pre-maneuver modes
+  Mat Xf;      // their flexible part on q (Fig. 8b's modal forces)
+  Mat Xq;      // quasi-modal: q = Xq u
+  Mat Kv, Mv;  // quasi-modal: the vibration energy's matrices in u
+};
+
+FreeOperators MakeFreeOperators(const Plan& plan, const Built& built) {
+  const SimulationConfig& c = plan.simulation();
+  const dynamics::InertiaIntegrals& ii = built.integrals();
+  const dynamics::Stiffening stiff = plan.stiffening;
+  const std::string settings = std::string(stiff == dynamics::Stiffening::kConsistent ? "consistent" : "conventional") +
+                               " damping " + KeyOf(c.damping_ratio);
+  const int n_modes = c.modes > 0 ? c.modes : 20;
+  FreeOperators ops;
+  // Full order (Eq. 50) holds a reference to the integrals: its entry keeps them alive.
+  struct FullOrder {
+    std::shared_ptr<const BuiltModel> keep;
+    dynamics::FirstOrderFree op;
+  };
+  const auto full_entry = built.Cached<FullOrder>("first order " + settings, [&] {
+    return std::shared_ptr<const FullOrder>(new FullOrder{built.shared(), dynamics::FirstOrderFree(ii, stiff, c.damping_ratio)});
+  });
+  ops.full = &full_entry->op;
+  ops.keep_full = full_entry;
+  const bool use_quasi = c.equations == SimulationConfig::Equations::kQuasiModal;
+  const std::string quasi_key = "quasi-modal " + std::to_string(n_modes) + " " + settings;
+  if (use_quasi)
+    ops.quasi = built.Cached<dynamics::QuasiModal>(quasi_key, [&] {
+      return std::make_shared<const dynamics::QuasiModal>(ii, stiff, n_modes, c.damping_ratio);
+    });
+  // The maneuver is a rotation about a fixed body axis through a fixed point (or a
+  // translation): the matrices are affine in (rate, acceleration, rate^2), extracted once
+  // (first_order.hpp); at full order the exact Jacobian lets BDF reuse one LU for many steps.
+  const Reference& ref = plan.reference;
+  const Vec3 e_rot = ref.translation ? Vec3::Zero() : ref.e;
+  const Vec3 v_lin = ref.translation ? ref.e : Vec3(-ref.e.cross(ref.P));
+  std::string axis_key = use_quasi ? quasi_key : "first order " + settings;
+  axis_key.append(" single axis");
+  for (int k = 0; k < 3; ++k) axis_key.append(" ").append(KeyOf(e_rot[k])).append(" ").append(KeyOf(v_lin[k]));
+  ops.single_axis = built.Cached<dynamics::SingleAxisLinear>(axis_key, [&] {
+    return std::make_shared<const dynamics::SingleAxisLinear>(
+        use_quasi ? static_cast<const dynamics::LinearizedEquations&>(*ops.quasi) : *ops.full, e_rot, v_lin);
+  });
+  // Modal forces (Fig. 8b) on the pre-maneuver flexible modes: X_q^T Q, root-sum-square.
+  ops.modal_basis = ops.quasi;
+  if (!ops.modal_basis)  // full order: the pre-maneuver modes, for the modal forces only
+    ops.modal_basis = built.Cached<dynamics::QuasiModal>(quasi_key + " (modal forces)", [&] {
+      return std::make_shared<const dynamics::QuasiModal>(ii, stiff, n_modes);
+    });
+  const Mat& Xmodes = ops.modal_basis->X();
+  ops.Xf = Xmodes.bottomRows(ii.n).rightCols(Xmodes.cols() - 6);
+  if (ops.quasi) {
+    ops.Xq = ops.quasi->X().bottomRows(ii.n);
+    ops.Kv = ops.Xq.transpose() * (ii.K_A * ops.Xq);
+    ops.Mv = ops.Xq.transpose() * (ii.M_A * ops.Xq);
+  }
+  return ops;
+}
+
+// The appendage's vibration energy in the clamped frame, 1/2 q^T K_A q + 1/2 q'^T M_A q'.
+double VibrationEnergy(const dynamics::InertiaIntegrals& ii, const Eigen::Ref<const Vec>& q,
+                       const Eigen::Ref<const Vec>& qd) {
+  return 0.5 * q.dot(ii.K_A * q) + 0.5 * qd.dot(ii.M_A * qd);
+}
+
+maneuver::RigidAcceleration RigidAccelerationOf(const dynamics::ReferenceMotion& r) {
+  return maneuver::RigidAcceleration{r.dV + r.w.cross(r.V), r.w, r.dw};
+}
+
+// The deformed structure at t, for the pictures.
+void RecordMotion(const Plan& plan, const model::Spacecraft& sc, double t, const Vec& x_full, SchemeMotion& motion) {
+  const Reference& ref = plan.reference;
+  const maneuver::AxisState a = ref.At(t);
+  motion.times.push_back(t);
+  motion.attitude.push_back(ref.translation ? Mat3::Identity() : Mat3(Eigen::AngleAxisd(a.angle, ref.e)));
+  motion.origin.push_back(ref.translation ? Vec3(a.angle * ref.e) : Vec3(ref.P - Eigen::AngleAxisd(a.angle, ref.e) * ref.P));
+  motion.displacement.push_back(sc.T() * x_full);
+}
+
+// One scheme of the free-space linear run: its elastic forces Q_1 = H g(t) added to the
+// disturbance (actuation.hpp), in the integrated coordinates.
+void IntegrateLinearScheme(const Plan& plan, const Built& built, const FreeOperators& ops, std::size_t k,
+                           const ProgressFn& progress, RunRecord& record) {
+  const dynamics::InertiaIntegrals& ii = built.integrals();
+  const dynamics::LinearizedEquations& eq = *ops.single_axis;
+  const int N = eq.dof();
+  const maneuver::Actuation act(built.spacecraft(), plan.schemes[k]);
+  // Q_1 in the integrated coordinates: rows 6.. at full order, X_q^T Q_1 quasi-modally.
+  Mat Hx = Mat::Zero(N, 12);
+  if (ops.quasi) Hx = ops.Xq.transpose() * act.H();
+  else Hx.bottomRows(ii.n) = act.H();
+  const Mat Hf = ops.Xf.transpose() * act.H();
+  Eigen::Matrix<double, 12, 1> g;
+  dynamics::FirstOrderOde::ForceFn forces;  // none when the scheme adds no elastic force (shuttle)
+  if (!Hx.isZero(0))
+    forces = [&](double, const dynamics::ReferenceMotion& r, const Eigen::Ref<const Vec>&, Eigen::Ref<Vec> f) {
+      g = act.Basis(RigidAccelerationOf(r));
+      f.noalias() += Hx * g;
+    };
+  dynamics::FirstOrderOde ode(
+      eq, [&plan](double t, dynamics::ReferenceMotion& r) { plan.reference.Motion(t, r); }, true, forces);
+  integrate::CvodeIntegrator cv(ode, plan.solver);
+  SchemeRecorder rec(plan, built, record, k, progress);
+  SchemeRecord& R = rec.scheme();
+  R.motion.scheme = plan.schemes[k].name;
+  if (act.U().size())
+    for (const auto& a : plan.schemes[k].actuators) R.peak_commands.emplace_back(a.name, 0.0);
+  auto on_output = [&](double t, const Vec& y) {
+    Vec x_full;
+    if (ops.quasi) {
+      rec.Row(t, 0.5 * y.head(N).dot(ops.Kv * y.head(N)) + 0.5 * y.tail(N).dot(ops.Mv * y.tail(N)));
+      x_full = ops.quasi->Expand(y.head(N));
+    } else {
+      rec.Row(t, VibrationEnergy(ii, y.segment(6, ii.n), y.segment(N + 6, ii.n)));
+      x_full = y.head(N);
+    }
+    rec.Track(x_full.tail(ii.n));
+    dynamics::ReferenceMotion r;
+    plan.reference.Motion(t, r);
+    const Eigen::Matrix<double, 12, 1> gt = act.Basis(RigidAccelerationOf(r));
+    R.control.push_back((Hf * gt).norm());
+    if (rec.first()) {
+      const std::array<Vec, 3> parts = ops.full->DisturbanceParts(r);
+      record.tangential.push_back((ops.Xf.transpose() * (parts[0] + parts[1])).norm());
+      record.centrifugal.push_back((ops.Xf.transpose() * parts[2]).norm());
+    }
+    if (act.U().size()) {
+      const Vec u = act.U() * gt;
+      for (int j = 0; j < u.size(); ++j) R.peak_commands[j].second = std::max(R.peak_commands[j].second, std::abs(u[j]));
+    }
+    if (plan.record_motion) RecordMotion(plan, built.spacecraft(), t, x_full, R.motion);
+  };
+  on_output(0, Vec::Zero(ode.size()));
+  ThrowIfFailed(cv.Integrate(0, Vec::Zero(ode.size()), plan.output_times, on_output));
+  AddStats(record.stats, cv.stats());
+}
+
+}  // namespace
+
+RunRecord RunFirstOrder(const Plan& plan, const Built& built, const ProgressFn& progress) {
+  RunRecord record = NewRecord(plan);
+  const FreeOperators ops = MakeFreeOperators(plan, built);
+  record.dof = ops.single_axis->dof();
+  if (!plan.simulation().eigen_times.empty())  // frozen eigenvalues of the integrated equations (Tables 5-6)
+    record.eigen = FrozenEigenHistory(
+        plan,
+        [&](double t, Mat& M, Mat& G, Mat& K) {
+          dynamics::ReferenceMotion r;
+          plan.reference.Motion(t, r);
+          M = ops.single_axis->M();
+          ops.single_axis->Matrices(r, G, K);
+        },
+        record.dof);
+  record.setup_done = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < plan.schemes.size(); ++k) IntegrateLinearScheme(plan, built, ops, k, progress, record);
+  return record;
+}
+
+}  // namespace scole::sim::jobs

@@ -1,0 +1,64 @@
+// The simulation job as a pipeline of values: the model built (or taken from the cache), the
+// run planned and checked, integrated by the Run* of its equations, the analyses beside it,
+// then formatted; the pictures drawn from the same record.
+#include "scole/sim/simulation_job.hpp"
+
+#include <chrono>
+
+#include "analyses.hpp"
+#include "plan.hpp"
+#include "runs.hpp"
+#include "summarise.hpp"
+
+namespace scole::sim {
+namespace {
+
+jobs::RunRecord Run(const jobs::Plan& plan, const jobs::Built& built, const ProgressFn& progress) {
+  if (plan.nonlinear && plan.laboratory) return jobs::RunLaboratory(plan, built, progress);
+  if (plan.nonlinear) return jobs::RunNonlinear(plan, built, progress);
+  if (plan.laboratory || plan.orbit) return jobs::RunTabulated(plan, built, progress);
+  return jobs::RunFirstOrder(plan, built, progress);
+}
+
+jobs::Analyses Analyse(const jobs::Plan& plan, const jobs::Built& built, const jobs::RunRecord& record) {
+  jobs::Analyses a;
+  a.matrices = jobs::FreeSpaceMatrices(plan, built);
+  if (plan.free_rotation) {
+    a.forces = jobs::DistributedForces(plan, built);
+    a.zero_order_moments = jobs::ZeroOrderMoments(plan, built, record.times);
+  }
+  return a;
+}
+
+std::vector<NamedFile> Pictures(const jobs::Plan& plan, const jobs::Built& built, jobs::RunRecord& record,
+                                const jobs::Analyses& analyses) {
+  const Scenario& s = *plan.scenario;
+  if (!s.pictures) return {};
+  std::vector<SchemeMotion> motions;
+  if (plan.record_motion)
+    for (jobs::SchemeRecord& R : record.schemes) motions.push_back(std::move(R.motion));
+  return MakePictures(*s.pictures, built.spacecraft(), motions, jobs::PlotDataOf(plan, record, analyses));
+}
+
+}  // namespace
+
+SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progress, BuildCache* cache) {
+  const auto started = std::chrono::steady_clock::now();  // setup (model, integrals, modes) included
+  const jobs::Built built(s, cache);
+  const jobs::Plan plan = jobs::MakePlan(s, built);
+  jobs::RunRecord record = Run(plan, built, progress);
+  const jobs::Analyses analyses = Analyse(plan, built, record);
+
+  SimulationJobResult out;
+  out.summary = jobs::SummaryJson(plan, record, analyses, started);
+  out.report = jobs::Report(plan, record, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  out.tables.push_back(jobs::HistoryTable(plan, record, analyses));
+  if (record.eigen) out.tables.push_back(jobs::EigenTable(plan, *record.eigen));
+  if (analyses.forces) out.tables.push_back(jobs::ForceDistributionTable(plan, built, *analyses.forces));
+  out.files = jobs::MatrixFiles(plan, record.matrices);
+  for (auto& f : jobs::MatrixFiles(plan, analyses.matrices)) out.files.push_back(std::move(f));
+  for (auto& f : Pictures(plan, built, record, analyses)) out.files.push_back(std::move(f));
+  return out;
+}
+
+}  // namespace scole::sim

@@ -1,0 +1,352 @@
+// A finished run formatted: summary.json, the report, the tables, the matrix files.
+#include "summarise.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "scole/core/format.hpp"
+
+namespace scole::sim::jobs {
+namespace {
+
+// Small-motion range: elastic rotations of 0.1 rad (the linear kinematics u = Phi q err by
+// ~theta^2/6 = 0.2 %) or deflections of 5 % of the appendage's span.
+constexpr double kMaxRotation = 0.1, kMaxDeflectionShare = 0.05;
+constexpr double kDeg = 180 / std::numbers::pi;
+
+double Final(const std::vector<double>& v) { return v.empty() ? 0.0 : v.back(); }
+double Peak(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
+
+double PeakRate(const Plan& plan, const RunRecord& record) {
+  double peak = 0;
+  for (double t : record.times) peak = std::max(peak, std::abs(plan.reference.At(t).rate));
+  return peak;
+}
+
+bool SmallMotion(const Plan& plan, const SchemeRecord& R) {
+  return R.max_rotation <= kMaxRotation && R.max_deflection <= kMaxDeflectionShare * plan.span;
+}
+
+void SimulationJson(const Plan& plan, const RunRecord& record, std::chrono::steady_clock::time_point started,
+                    io::Json& js) {
+  const SimulationConfig& c = plan.simulation();
+  const auto now = std::chrono::steady_clock::now();
+  const double wall = std::chrono::duration<double>(now - started).count();
+  const double setup = std::chrono::duration<double>(record.setup_done - started).count();
+  js["equations"] = ToString(c.equations);
+  js["dof"] = record.dof;
+  js["steps"] = static_cast<int>(record.stats.steps);
+  js["rhs_evals"] = static_cast<int>(record.stats.rhs_evals);
+  js["jacobian_evals"] = static_cast<int>(record.stats.jac_evals);
+  js["linear_solver_setups"] = static_cast<int>(record.stats.lin_setups);
+  js["wall_time_s"] = wall;
+  js["setup_time_s"] = setup;
+  js["integration_time_s"] = wall - setup;
+  js["end_time"] = plan.end_time;
+  js["stiffening"] = c.consistent_stiffening ? "consistent" : "conventional";
+  js["solver"]["method"] = c.method;
+  js["solver"]["rtol"] = c.rtol;
+  js["solver"]["atol"] = c.atol;
+}
+
+void ManeuverJson(const Plan& plan, const RunRecord& record, io::Json& jm) {
+  const ManeuverConfig& m = plan.scenario->maneuver;
+  jm["final_time"] = plan.maneuver_end;
+  jm["switch_times"] = plan.reference.profile->switch_times();
+  jm["peak_rate"] = PeakRate(plan, record);
+  jm["motion"] = m.translation ? "translation" : "rotation";
+  jm[m.translation ? "mass" : "inertia_about_axis"] = plan.planning_inertia;
+  if (plan.bang && m.sample_period > 0) {
+    const maneuver::AxisState err = plan.bang->final_error();
+    jm["sample_period"] = m.sample_period;
+    jm["final_error"] = err.angle;  // overshoot past the target [rad or length]
+    jm["final_rate"] = err.rate;    // at final_time
+    jm["residual_rate"] = plan.bang->residual_rate();  // kept once the moment has decayed
+  }
+}
+
+// Over all schemes, and per scheme under validity.by_scheme.
+void ValidityJson(const Plan& plan, const RunRecord& record, io::Json& jv) {
+  double max_defl = 0, max_rot = 0;
+  bool small = true;
+  for (const SchemeRecord& R : record.schemes) {
+    io::Json& v = jv["by_scheme"][R.name];
+    v["max_deflection"] = R.max_deflection;
+    v["max_rotation_rad"] = R.max_rotation;
+    v["small_motion"] = SmallMotion(plan, R);
+    small = small && SmallMotion(plan, R);
+    max_defl = std::max(max_defl, R.max_deflection);
+    max_rot = std::max(max_rot, R.max_rotation);
+  }
+  jv["max_deflection"] = max_defl;
+  jv["max_rotation_rad"] = max_rot;
+  jv["span"] = plan.span;
+  jv["small_motion"] = small;
+}
+
+io::Json EigenJson(const Plan& plan, const EigenHistory& eigen) {
+  io::Json j;
+  j["times"] = eigen.times;
+  j["real_parts"] = eigen.real_parts;
+  j["frequencies_hz"] = eigen.frequencies_hz;
+  j["equations"] = ToString(plan.simulation().equations);
+  j["dof"] = eigen.dof;
+  return j;
+}
+
+}  // namespace
+
+io::Json SummaryJson(const Plan& plan, const RunRecord& record, const Analyses& analyses,
+                     std::chrono::steady_clock::time_point started) {
+  const Scenario& s = *plan.scenario;
+  io::Json j;
+  j["units"] = s.model.units.name;
+  j["scenario"] = s.file;
+  j["environment"] = ToString(s.environment.type);
+  SimulationJson(plan, record, started, j["simulation"]);
+  // Per scheme: final and peak vibration energy, actuator peaks (discrete schemes).
+  for (std::size_t k = 0; k < plan.schemes.size(); ++k) {
+    const SchemeRecord& R = record.schemes[k];
+    j["energy"]["final"][R.name] = Final(R.energy);
+    j["energy"]["peak"][R.name] = Peak(R.energy);
+    j["actuation"][R.name]["type"] = maneuver::ToString(plan.schemes[k].type);
+    for (const auto& [an, v] : R.peak_commands) j["actuation"][R.name]["peak_commands"][an] = v;
+  }
+  if (plan.reference.profile) {
+    ManeuverJson(plan, record, j["maneuver"]);
+  } else if (plan.nonlinear) {
+    j["conservation"]["energy_rel_drift"] = record.energy_drift;
+    if (!plan.laboratory) j["conservation"]["momentum_rel_drift"] = record.momentum_drift;  // gravity and the ceiling act in the lab
+  }
+  ValidityJson(plan, record, j["validity"]);
+  if (plan.orbit) j["orbit"]["max_angle_from_lvlh_deg"] = (record.orbit ? record.orbit->max_lvlh_angle : 0.0) * kDeg;
+  const std::size_t exported = 5 * (record.matrices.size() + analyses.matrices.size());
+  if (exported) j["simulation"]["exported_matrices"] = static_cast<int>(exported);
+  if (record.eigen) j["eigen_history"] = EigenJson(plan, *record.eigen);
+  return j;
+}
+
+namespace {
+
+std::string FirstLine(const Plan& plan, const RunRecord& record, double wall) {
+  const Scenario& s = *plan.scenario;
+  std::ostringstream rep;
+  rep << "scole-sim: " << s.model.name << ", " << ToString(s.environment.type) << ", "
+      << ToString(plan.simulation().equations) << " equations, " << record.dof << " DOFs, " << record.stats.steps
+      << " steps, " << record.stats.rhs_evals << " RHS evaluations, " << Fmt("%.3f", wall) << " s\n";
+  return rep.str();
+}
+
+std::string ManeuverLine(const Plan& plan, const RunRecord& record) {
+  const ManeuverConfig& m = plan.scenario->maneuver;
+  const std::string& L = plan.scenario->model.units.length;
+  std::ostringstream rep;
+  rep << "maneuver: " << (m.translation ? Fmt("%.4g", m.angle) + " " + L : Fmt("%.1f", m.angle * kDeg) + " deg")
+      << ", ends " << Fmt("%.4f", plan.maneuver_end) << " s";
+  for (double ts : plan.reference.profile->switch_times()) rep << ", switch " << Fmt("%.4f", ts) << " s";
+  rep << ", peak rate " << Fmt("%.4f", PeakRate(plan, record)) << (m.translation ? " " + L + "/s" : std::string(" rad/s"));
+  if (plan.bang && m.sample_period > 0)
+    rep << "; sampled every " << Fmt("%.4g", m.sample_period) << " s: ends " << Fmt("%.3g", plan.bang->final_error().angle)
+        << (m.translation ? " " + L : std::string(" rad")) << " past the target";
+  rep << "\n";
+  return rep.str();
+}
+
+std::string OrbitLines(const Plan& plan, const RunRecord& record) {
+  const Scenario& s = *plan.scenario;
+  std::string rep;
+  if (record.orbit)  // the nonlinear orbit run
+    rep += "orbit: perigee altitude " + Fmt("%.6g", s.environment.altitude) + " " + s.model.units.length +
+           ", e = " + Fmt("%.4g", s.environment.eccentricity) + ", period " + Fmt("%.2f", record.orbit->period) + " s\n";
+  if (plan.orbit)
+    rep += "attitude: at most " + Fmt("%.4f", record.orbit ? record.orbit->max_lvlh_angle * kDeg : 0.0) +
+           " deg from the LVLH frame\n";
+  return rep;
+}
+
+std::string ValidityWarning(const Plan& plan, const RunRecord& record) {
+  std::string outside;  // schemes outside the range
+  double max_defl = 0, max_rot = 0;
+  for (const SchemeRecord& R : record.schemes) {
+    if (!SmallMotion(plan, R)) outside += (outside.empty() ? "" : ", ") + R.name;
+    max_defl = std::max(max_defl, R.max_deflection);
+    max_rot = std::max(max_rot, R.max_rotation);
+  }
+  if (outside.empty()) return "";
+  const std::string& L = plan.scenario->model.units.length;
+  return "warning: the elastic motion leaves the small-motion range the equations assume (" + outside +
+         "): deflection " + Fmt("%.3g", max_defl) + " " + L + " (" + Fmt("%.1f", 100 * max_defl / plan.span) +
+         " % of the " + Fmt("%.4g", plan.span) + "-" + L + " span; limit " + Fmt("%.0f", 100 * kMaxDeflectionShare) +
+         " %), rotation " + Fmt("%.3g", max_rot) + " rad (limit " + Fmt("%.2g", kMaxRotation) + ")\n";
+}
+
+}  // namespace
+
+std::string Report(const Plan& plan, const RunRecord& record, double wall_time) {
+  const Scenario& s = *plan.scenario;
+  std::string rep = FirstLine(plan, record, wall_time);
+  if (plan.reference.profile)
+    rep += ManeuverLine(plan, record);
+  else if (plan.nonlinear && plan.laboratory)
+    rep += "conservation: energy of the motion about the hanging state " + Fmt("%.2e", record.energy_drift) +
+           " (max relative drift)\n";
+  else if (plan.nonlinear)
+    rep += "conservation: energy " + Fmt("%.2e", record.energy_drift) + ", angular momentum " +
+           Fmt("%.2e", record.momentum_drift) + " (max relative drift)\n";
+  rep += OrbitLines(plan, record);
+  rep += ValidityWarning(plan, record);
+  const std::string energy_unit = s.model.units.force + " " + s.model.units.length;
+  for (const SchemeRecord& R : record.schemes)
+    rep += "vibration energy" + (record.schemes.size() > 1 ? " (" + R.name + ")" : std::string()) + ": final " +
+           Fmt("%.6g", Final(R.energy)) + ", peak " + Fmt("%.6g", Peak(R.energy)) + " [" + energy_unit + "]\n";
+  if (record.eigen)
+    rep += "eigenvalues: " + std::to_string(record.eigen->times.size()) + " instants, " +
+           std::to_string(plan.simulation().eigen_count) + " modes each (summary.json eigen_history, eigen-history.csv)\n";
+  return rep;
+}
+
+namespace {
+
+void ReferenceColumns(const Plan& plan, const RunRecord& record, Table& t) {
+  const model::UnitSystem& u = plan.scenario->model.units;
+  const bool tr = plan.reference.translation;
+  const std::string angle = tr ? u.length : "rad", moment = tr ? u.force : u.force + " " + u.length;
+  Column& time = t.Add("time", "s", "%.6g");
+  Column& theta = t.Add("theta_ref", angle, "%.10g");
+  Column& rate = t.Add("rate_ref", angle + "/s", "%.10g");
+  Column& accel = t.Add("accel_ref", angle + "/s^2", "%.10g");
+  Column& mom = t.Add("moment_ref", moment);
+  for (double ti : record.times) {
+    const maneuver::AxisState a = plan.reference.At(ti);
+    time.values.push_back(ti);
+    theta.values.push_back(a.angle);
+    rate.values.push_back(a.rate);
+    accel.values.push_back(a.accel);
+    mom.values.push_back(a.moment);
+  }
+}
+
+// A scheme's history on the record's times: NaN where it was not integrated.
+std::vector<double> Padded(std::vector<double> v, const RunRecord& record) {
+  v.resize(std::max(v.size(), record.times.size()), std::nan(""));
+  return v;
+}
+
+}  // namespace
+
+Table HistoryTable(const Plan& plan, const RunRecord& record, const Analyses& analyses) {
+  const Scenario& s = *plan.scenario;
+  const model::UnitSystem& u = s.model.units;
+  const std::string energy_unit = u.force + " " + u.length;
+  Table t;
+  t.name = "history";
+  ReferenceColumns(plan, record, t);
+  const bool several = plan.schemes.size() > 1 || !s.actuation.schemes.empty();
+  for (const SchemeRecord& R : record.schemes)
+    t.Add("vibration energy" + (several ? " " + R.name : std::string()), energy_unit).values = Padded(R.energy, record);
+  if (!record.tangential.empty()) {
+    // Root-sum-square over the mass-normalised flexible modes: force / sqrt(mass).
+    const std::string mf = u.force + "/" + u.mass + "^0.5";
+    t.Add("modal force tangential", mf).values = record.tangential;
+    t.Add("modal force centrifugal", mf).values = record.centrifugal;
+    for (const SchemeRecord& R : record.schemes) t.Add("modal force control " + R.name, mf).values = Padded(R.control, record);
+  }
+  if (!analyses.zero_order_moments.empty()) {
+    const std::string moment = plan.reference.translation ? u.force : u.force + " " + u.length;
+    const char* ax[3] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k) {
+      Column& c = t.Add(std::string("M_0") + ax[k], moment);
+      for (const Vec3& M : analyses.zero_order_moments) c.values.push_back(M[k]);
+    }
+  }
+  if (plan.nonlinear) {
+    t.Add("total energy", energy_unit, "%.12g").values = record.total_energy;
+    if (plan.laboratory) t.Add("|w_B|", u.length, "%.12g").values = record.momentum;
+    else t.Add("|H|", "angular momentum", "%.12g").values = record.momentum;
+  }
+  return t;
+}
+
+Table EigenTable(const Plan& plan, const EigenHistory& eigen) {
+  Table t;
+  t.name = "eigen-history";
+  t.Add("time", "s", "%.6g").values = eigen.times;
+  for (int i = 0; i < plan.simulation().eigen_count; ++i) {
+    Column& re = t.Add("mode " + std::to_string(i + 1) + " real part", "1/s", "%.9g");
+    Column& fr = t.Add("mode " + std::to_string(i + 1) + " frequency", "Hz", "%.9g");
+    re.blank_nan = fr.blank_nan = true;  // fewer modes than asked for: no value
+    for (Eigen::Index k = 0; k < eigen.real_parts.rows(); ++k) {
+      re.values.push_back(eigen.real_parts(k, i));
+      fr.values.push_back(eigen.frequencies_hz(k, i));
+    }
+  }
+  return t;
+}
+
+namespace {
+
+// Matrix Market "array" (dense, column-major) with a comment line.
+std::string MatrixMarket(const Mat& A, const std::string& comment) {
+  std::string s = "%%MatrixMarket matrix array real general\n% " + comment + "\n";
+  s += std::to_string(A.rows()) + " " + std::to_string(A.cols()) + "\n";
+  char b[40];
+  for (Eigen::Index c = 0; c < A.cols(); ++c)
+    for (Eigen::Index r = 0; r < A.rows(); ++r) {
+      std::snprintf(b, sizeof b, "%.17g\n", A(r, c));
+      s += b;
+    }
+  return s;
+}
+
+}  // namespace
+
+std::vector<NamedFile> MatrixFiles(const Plan& plan, const std::vector<MatrixSet>& sets) {
+  std::vector<NamedFile> files;
+  for (const MatrixSet& m : sets) {
+    const std::string tag = "matrices-t" + Fmt("%.4f", m.time) + "-";
+    const std::string what =
+        " of " + m.equations + " at t = " + Fmt("%.6g", m.time) + " s, " + plan.scenario->model.units.name;
+    files.emplace_back(tag + "M.mtx", MatrixMarket(m.M, "M" + what));
+    files.emplace_back(tag + "G.mtx", MatrixMarket(m.G, "G" + what));
+    files.emplace_back(tag + "K_S.mtx", MatrixMarket(m.K_S, "K_S" + what));
+    files.emplace_back(tag + "K_NS.mtx", MatrixMarket(m.K_NS, "K_NS" + what));
+    files.emplace_back(tag + "F.mtx", MatrixMarket(m.F, "F* (maneuver forcing)" + what));
+  }
+  return files;
+}
+
+PlotData PlotDataOf(const Plan& plan, const RunRecord& record, const Analyses& analyses) {
+  PlotData pd;
+  pd.length_unit = plan.scenario->model.units.length;
+  pd.force_unit = plan.scenario->model.units.force;
+  for (double t : record.times) {
+    const maneuver::AxisState a = plan.reference.At(t);
+    pd.time.push_back(t);
+    pd.theta.push_back(a.angle);
+    pd.rate.push_back(a.rate);
+    pd.accel.push_back(a.accel);
+    pd.moment.push_back(a.moment);
+  }
+  for (const SchemeRecord& R : record.schemes) {
+    PlotData::Scheme ps;
+    ps.scheme = R.name;
+    ps.energy = R.energy;
+    if (!record.tangential.empty()) {
+      ps.tangential = record.tangential;
+      ps.centrifugal = record.centrifugal;
+      ps.control = R.control;
+    }
+    pd.schemes.push_back(std::move(ps));
+  }
+  if (analyses.forces) pd.force_distribution = analyses.forces->nodal;
+  if (record.eigen) {
+    pd.eigen_times = record.eigen->times;
+    pd.eigen_real_parts = record.eigen->real_parts;
+    pd.eigen_frequencies_hz = record.eigen->frequencies_hz;
+  }
+  return pd;
+}
+
+}  // namespace scole::sim::jobs
