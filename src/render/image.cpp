@@ -5,6 +5,7 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 
@@ -54,6 +55,18 @@ Image ReadPng(const std::string& path) {
   if (!in) throw InputError({path}, "", "cannot open the PNG file");
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   return DecodePng(bytes, path);
+}
+
+Image Grid(const std::vector<Image>& images, std::size_t columns) {
+  const int w = images.front().width, h = images.front().height;
+  const std::size_t cols = std::min(columns, images.size()), rows = (images.size() + cols - 1) / cols;
+  Image out(static_cast<int>(cols) * w, static_cast<int>(rows) * h);
+  std::fill(out.rgba.begin(), out.rgba.end(), std::uint8_t{255});
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    const int x0 = static_cast<int>(i % cols) * w, y0 = static_cast<int>(i / cols) * h;
+    for (int y = 0; y < h; ++y) std::copy_n(images[i].at(0, y), 4 * w, out.at(x0, y0 + y));
+  }
+  return out;
 }
 
 }  // namespace scole::render

@@ -224,14 +224,10 @@ void Figure::Validate() const {
   }
 }
 
-void WritePlotPng(const Figure& figure, const std::string& path) {
+std::string PlotPng(const Figure& figure) {
   figure.Validate();
-  {
-    std::ofstream probe(path, std::ios::binary | std::ios::app);
-    if (!probe) throw InputError({path}, "", "cannot write the plot file");
-  }
-  // PLplot writes a fresh temporary file (so an unwritable path never reaches plexit);
-  // its bytes are then copied to `path`.
+  // PLplot's cairo device writes files only: it draws into a fresh temporary file (the one
+  // place a plot touches the disk), whose bytes are returned.
   std::string temp = (std::filesystem::temp_directory_path() / "scole-plot-XXXXXX").string();
   const int fd = mkstemp(temp.data());
   if (fd < 0) throw InputError({temp}, "", "cannot create a temporary file for the plot");
@@ -248,6 +244,16 @@ void WritePlotPng(const Figure& figure, const std::string& path) {
   }
   std::filesystem::remove(temp);
   if (bytes.empty()) throw NumericalError("PLplot wrote no PNG data", "pngcairo");
+  return bytes;
+}
+
+void WritePlotPng(const Figure& figure, const std::string& path) {
+  figure.Validate();
+  {
+    std::ofstream probe(path, std::ios::binary | std::ios::app);
+    if (!probe) throw InputError({path}, "", "cannot write the plot file");
+  }
+  const std::string bytes = PlotPng(figure);
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   if (!out.flush()) throw InputError({path}, "", "cannot write the plot file");

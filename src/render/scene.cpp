@@ -1,7 +1,10 @@
 #include "scole/render/scene.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
+#include <utility>
 
 #include "scole/core/error.hpp"
 
@@ -261,6 +264,62 @@ TriangleMesh Transformed(const TriangleMesh& mesh, const Mat3& R, const Vec3& t)
   TriangleMesh out = mesh;
   for (Vec3& v : out.vertices) v = R * v + t;
   for (Vec3& n : out.normals) n = R * n;
+  return out;
+}
+
+void Append(TriangleMesh& to, const TriangleMesh& m) {
+  const int base = static_cast<int>(to.vertices.size());
+  to.vertices.insert(to.vertices.end(), m.vertices.begin(), m.vertices.end());
+  to.normals.insert(to.normals.end(), m.normals.begin(), m.normals.end());
+  for (int i : m.indices) to.indices.push_back(base + i);
+}
+
+TriangleMesh BoxMesh(const Vec3& center, const Mat3& axes, const Vec3& half) {
+  TriangleMesh m;
+  for (int axis = 0; axis < 3; ++axis)
+    for (int sign : {-1, 1}) {
+      const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+      const int base = static_cast<int>(m.vertices.size());
+      const double ca[4] = {-1, 1, 1, -1}, cb[4] = {-1, -1, 1, 1};
+      Vec3 n = Vec3::Zero();
+      n[axis] = sign;
+      for (int k = 0; k < 4; ++k) {
+        Vec3 c;
+        c[axis] = sign;
+        c[a] = ca[k];
+        c[b] = cb[k];
+        m.vertices.push_back(center + axes * half.cwiseProduct(c));
+        m.normals.push_back(axes * n);
+      }
+      // e_a x e_b = e_axis: the corners above turn counter-clockwise about +axis.
+      const std::array<int, 6> ccw{0, 1, 2, 0, 2, 3}, cw{0, 2, 1, 0, 3, 2};
+      for (int k : sign > 0 ? ccw : cw) m.indices.push_back(base + k);
+    }
+  return m;
+}
+
+std::vector<std::array<Vec3, 2>> FeatureEdges(const TriangleMesh& m) {
+  std::map<std::array<double, 3>, int> id;
+  auto key = [&](const Vec3& p) { return id.emplace(std::array{p.x(), p.y(), p.z()}, int(id.size())).first->second; };
+  std::map<std::pair<int, int>, std::vector<Vec3>> normals;  // face normals around each edge
+  std::map<std::pair<int, int>, std::array<Vec3, 2>> ends;
+  for (int t = 0; t < m.num_triangles(); ++t) {
+    const std::array<Vec3, 3> p{m.vertices[m.indices[3 * t]], m.vertices[m.indices[3 * t + 1]],
+                                m.vertices[m.indices[3 * t + 2]]};
+    const Vec3 n = (p[1] - p[0]).cross(p[2] - p[0]);
+    if (n.norm() == 0) continue;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 &a = p[k], &b = p[(k + 1) % 3];
+      const int ia = key(a), ib = key(b);
+      const std::pair e{std::min(ia, ib), std::max(ia, ib)};
+      normals[e].push_back(n.normalized());
+      ends[e] = {a, b};
+    }
+  }
+  const double cos_crease = std::cos(20 * 3.14159265358979323846 / 180);
+  std::vector<std::array<Vec3, 2>> out;
+  for (const auto& [e, n] : normals)
+    if (n.size() != 2 || n[0].dot(n[1]) < cos_crease) out.push_back(ends[e]);
   return out;
 }
 

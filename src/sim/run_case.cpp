@@ -55,7 +55,8 @@ namespace {
 
 /// The job's results: summary.json's text, the tables, the other files, the report.
 struct JobOutput {
-  std::string summary, report;
+  io::Json summary;
+  std::string summary_text, report;
   std::vector<Table> tables;
   std::vector<std::pair<std::string, std::string>> files;
 };
@@ -69,18 +70,19 @@ JobOutput RunJob(const Scenario& scenario, const ProgressFn& progress, const std
       if (progress) progress(t, t_end);
     };
     SimulationJobResult r = RunSimulationJob(scenario, hook, cache);
-    o.summary = r.summary.Dump();
+    o.summary = std::move(r.summary);
     o.tables = std::move(r.tables);
     o.files = std::move(r.files);  // matrices, pictures
     o.report = std::move(r.report);
   } else {
     ModalJobResult r = RunModalJob(scenario);
     if (stop && stop->load() != 0) throw Interrupted();
-    o.summary = r.summary.Dump();
+    o.summary = std::move(r.summary);
     o.tables = std::move(r.tables);
     o.files = std::move(r.files);  // mode pictures
     o.report = std::move(r.report);
   }
+  o.summary_text = o.summary.Dump();
   return o;
 }
 
@@ -142,8 +144,8 @@ RunOutcome RunCase(const RunRequest& q) {
       io::AtomicOutputs out(q.out_dir);
       // The tables twice from the same doubles: CSV text, and (asked for) HDF5 at full precision.
       if (q.hdf5 || (scenario.pictures && scenario.pictures->hdf5))
-        out.Add("results.h5", io::Hdf5ResultsImage(job.summary, job.tables));
-      out.Add("summary.json", job.summary);
+        out.Add("results.h5", io::Hdf5ResultsImage(job.summary_text, job.tables));
+      out.Add("summary.json", job.summary_text);
       for (const Table& t : job.tables) out.Add(t.name + ".csv", io::CsvText(t));
       for (auto& [name, text] : job.files) out.Add(name, std::move(text));
       if (q.write_config) out.Add("config.yaml", o.config_text);
@@ -151,7 +153,7 @@ RunOutcome RunCase(const RunRequest& q) {
       std::error_code ec;
       std::filesystem::remove(std::filesystem::path(q.out_dir) / "error.json", ec);
     }
-    o.summary_json = std::move(job.summary);
+    o.summary = std::move(job.summary);
     o.report = std::move(job.report);
     return finish(RunStatus::kOk);
   } catch (const Interrupted&) {

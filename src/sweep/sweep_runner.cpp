@@ -7,7 +7,6 @@
 // time (docs/config.md, "Sweeps").
 #include "scole/sweep/sweep_runner.hpp"
 
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -34,52 +33,31 @@ std::optional<std::string> ReadFile(const fs::path& p) {
   return ss.str();
 }
 
-/// The value at `key` (a.b[2]) of a parsed summary.json, as text; empty when absent.
-std::string ValueAt(YAML::Node node, const std::string& key) {
-  std::size_t i = 0;
-  while (i < key.size() && node) {
-    if (key[i] == '.') ++i;
-    if (key[i] == '[') {
-      const std::size_t close = key.find(']', i);
-      const std::size_t index = std::stoul(key.substr(i + 1, close - i - 1));
-      if (!node.IsSequence() || index >= node.size()) return "";
-      node.reset(node[index]);
-      i = close + 1;
-      continue;
-    }
-    const std::size_t end = key.find_first_of(".[", i);
-    const std::string name = key.substr(i, end == std::string::npos ? std::string::npos : end - i);
-    if (!node.IsMap() || !node[name]) return "";
-    node.reset(node[name]);
-    i = end == std::string::npos ? key.size() : end;
-  }
-  if (!node || node.IsNull()) return "";
-  if (node.IsScalar()) return node.Scalar();
-  YAML::Emitter e;
-  e << YAML::Flow << node;
-  return e.c_str();
-}
-
-std::vector<std::string> ReportValues(const std::string& summary_json, const std::vector<std::string>& keys) {
+/// The report values of a summary: each key's value as a table cell (io::Json::Text), empty
+/// when absent.
+std::vector<std::string> ReportValues(const io::Json& summary, const std::vector<std::string>& keys) {
   std::vector<std::string> v;
-  YAML::Node root;
-  try {
-    root = YAML::Load(summary_json);  // JSON is YAML
-  } catch (const YAML::Exception&) {
-    return std::vector<std::string>(keys.size());
+  for (const auto& k : keys) {
+    const io::Json* node = summary.Find(k);
+    v.push_back(node ? node->Text() : std::string());
   }
-  for (const auto& k : keys) v.push_back(ValueAt(root, k));
   return v;
 }
 
 /// --resume: the case finished before with the same resolved config (and wrote results.h5 if
 /// this run asks for it).
-std::optional<std::string> FinishedSummary(const fs::path& dir, const std::string& config_text, bool hdf5) {
+std::optional<io::Json> FinishedSummary(const fs::path& dir, const std::string& config_text, bool hdf5) {
   std::error_code ec;
   if (config_text.empty() || (hdf5 && !fs::exists(dir / "results.h5", ec))) return std::nullopt;
   const auto config = ReadFile(dir / "config.yaml");
   if (!config || *config != config_text) return std::nullopt;
-  return ReadFile(dir / "summary.json");
+  const auto text = ReadFile(dir / "summary.json");
+  if (!text) return std::nullopt;
+  try {
+    return io::Json::Parse(*text, (dir / "summary.json").string());
+  } catch (const InputError&) {
+    return std::nullopt;  // not a summary this program wrote: run the case again
+  }
 }
 
 struct Runner {
@@ -115,7 +93,7 @@ struct Runner {
     r.status = o.status;
     r.message = o.message;
     r.wall_time = o.wall_time;
-    r.values = o.status == sim::RunStatus::kOk ? ReportValues(o.summary_json, spec.report)
+    r.values = o.status == sim::RunStatus::kOk ? ReportValues(o.summary, spec.report)
                                                : std::vector<std::string>(spec.report.size());
     return r;
   }

@@ -191,5 +191,43 @@ TEST_F(io_AtomicOutputs, RenameFailureIsAnInputErrorAndAllOrNothing) {
   EXPECT_EQ(Listing(out), (std::set<std::string>{"modes.csv"}));  // no summary.json, no temporaries
 }
 
+// Parse reads back what Dump writes (the sweep's --resume reads summary.json so), Find walks
+// the sweep's report keys, Text prints a value as a sweep.csv cell.
+TEST(io_Json, ParseReadsBackWhatDumpWrites) {
+  Json j;
+  j["units"] = "ft-slug-s";
+  j["energy"]["final"]["shuttle"] = 0.3977071234;
+  j["energy"]["final"]["other"] = -1.5e-20;
+  j["maneuver"]["switch_times"] = std::vector<double>{1.3157, 2.7008};
+  j["validity"]["small_motion"] = true;
+  j["text"] = "a \"quoted\" \\ line\nand a tab\t\x01";
+  j["none"] = Json();
+  j["matrix"] = Mat::Identity(2, 2);
+  const std::string text = j.Dump();
+  EXPECT_EQ(Json::Parse(text, "summary.json").Dump(), text);
+  const Json back = Json::Parse(text, "summary.json");
+  ASSERT_NE(back.Find("energy.final.shuttle"), nullptr);
+  EXPECT_EQ(back.Find("energy.final.shuttle")->Text(), "0.3977071234");
+  EXPECT_EQ(back.Find("energy.final.other")->Text(), "-1.5e-20");
+  EXPECT_EQ(back.Find("maneuver.switch_times[1]")->Text(), "2.7008");
+  EXPECT_EQ(back.Find("maneuver.switch_times")->Text(), "[1.3157, 2.7008]");
+  EXPECT_EQ(back.Find("validity.small_motion")->Text(), "true");
+  EXPECT_EQ(back.Find("units")->Text(), "ft-slug-s");
+  EXPECT_EQ(back.Find("none")->Text(), "");
+  EXPECT_EQ(back.Find("matrix")->Text(), "[[1, 0], [0, 1]]");
+  EXPECT_EQ(back.Find("energy")->Find("final.shuttle")->Text(), "0.3977071234");
+  EXPECT_EQ(back.Find("energy.final.missing"), nullptr);
+  EXPECT_EQ(back.Find("maneuver.switch_times[2]"), nullptr);
+  EXPECT_EQ(back.Find("maneuver.switch_times[x]"), nullptr);
+  EXPECT_EQ(back.Find("units.deeper"), nullptr);
+}
+
+TEST(io_Json, ParseRefusesWhatIsNotJson) {
+  for (const char* bad : {"", "{", "{\"a\": }", "[1, 2", "{\"a\" 1}", "\"open", "{} x", "nonsense"})
+    EXPECT_THROW(Json::Parse(bad, "summary.json"), InputError) << bad;
+  EXPECT_THROW(Json::Parse(std::string(100, '[') + std::string(100, ']'), "deep.json"), InputError);
+  EXPECT_NO_THROW(Json::Parse(std::string(60, '[') + std::string(60, ']'), "deep.json"));
+}
+
 }  // namespace
 }  // namespace scole::io

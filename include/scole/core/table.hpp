@@ -5,6 +5,7 @@
 /// prints each column with its format, HDF5 stores the doubles themselves.
 #include <algorithm>
 #include <cstddef>
+#include <deque>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,9 +29,9 @@ struct Column {
 
 struct Table {
   std::string name;  ///< file stem: "history" -> history.csv, dataset /history.csv in results.h5
-  std::vector<Column> columns;
+  std::deque<Column> columns;  ///< a deque: a column stays where it is while more are added
 
-  /// Appends an empty column and returns it.
+  /// Appends an empty column and returns it (the reference stays valid as columns are added).
   Column& Add(std::string column_name, std::string unit, std::string format = "%.8g") {
     Column c;
     c.name = std::move(column_name);

@@ -33,6 +33,17 @@ class Json {
   void Push(Json v);
   std::string Dump(int indent = 2) const;
 
+  /// The value at `path` ("a.b", "a.list[2]"), or null when there is none.
+  const Json* Find(const std::string& path) const;
+  /// The value as one table cell (sweep.csv): a number as Dump prints it ("%.10g"), true or
+  /// false, a string's characters, "" for null; lists and objects in flow style ([1, 2],
+  /// {a: 1}).
+  std::string Text() const;
+  /// Parses JSON text as Dump writes it (objects, arrays, numbers, strings with \" \\ \n \t
+  /// \uXXXX escapes, true, false, null; at most 64 levels deep). Throws InputError naming
+  /// `what` and the offset of the first character that does not fit.
+  static Json Parse(const std::string& text, const std::string& what);
+
  private:
   enum class Kind { kNull, kNumber, kBool, kString, kArray, kObject };
   void DumpTo(std::string& out, int indent, int depth) const;

@@ -3,6 +3,7 @@
 /// An 8-bit RGBA image in memory and its PNG encoding (stb_image_write: no timestamps or
 /// other metadata, so the same pixels always give the same bytes).
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -36,5 +37,10 @@ void WritePng(const Image& image, const std::string& path);
 Image DecodePng(const std::string& bytes, const std::string& name = "<png>");
 /// Reads and decodes a PNG file; throws InputError if it is missing or broken.
 Image ReadPng(const std::string& path);
+
+/// The images (all of one size; at least one) in rows of `columns`, left to right, top to
+/// bottom; the cells of a last, shorter row are left white. columns >= images.size(): side by
+/// side.
+Image Grid(const std::vector<Image>& images, std::size_t columns);
 
 }  // namespace scole::render

@@ -4,6 +4,7 @@
 /// it. Pure data and geometry helpers; no GL. The renderer (renderer.hpp) draws only this.
 /// The render module knows nothing about equations of motion: a caller turns its model and
 /// state into a Scene (e.g. with DeformedShape below), then renders it.
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -160,5 +161,17 @@ DeformedShape MakeDeformedShape(const std::vector<Vec3>& nodes,
 
 /// The mesh with every vertex mapped to R v + t and every normal to R n (R a rotation).
 TriangleMesh Transformed(const TriangleMesh& mesh, const Mat3& R, const Vec3& t);
+
+/// Appends `m`'s vertices, normals and triangles to `to`.
+void Append(TriangleMesh& to, const TriangleMesh& m);
+
+/// A box of half-sides `half` along the columns of `axes` (a rotation) around `center`,
+/// four vertices and one outward normal per face.
+TriangleMesh BoxMesh(const Vec3& center, const Mat3& axes, const Vec3& half);
+
+/// The edges of a mesh that an outline shows: boundary edges and those between faces meeting
+/// at more than 20 degrees (a quad's diagonal is not one). Vertices are identified by position
+/// (flat-shaded files repeat them per face).
+std::vector<std::array<Vec3, 2>> FeatureEdges(const TriangleMesh& m);
 
 }  // namespace scole::render

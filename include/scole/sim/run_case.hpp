@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "scole/io/config_override.hpp"
+#include "scole/io/json.hpp"
 #include "scole/sim/simulation_job.hpp"
 
 namespace scole::sim {
@@ -43,7 +44,7 @@ struct RunOutcome {
   RunStatus status = RunStatus::kOk;
   std::string message;       ///< the error, one line (not ok)
   std::string report;        ///< the console tables (ok)
-  std::string summary_json;  ///< summary.json's text (ok)
+  io::Json summary;          ///< summary.json (ok)
   /// The resolved scenario (PrintScenario) when it loads, else the YAML tree with the
   /// overrides applied; empty if even that could not be read.
   std::string config_text;

@@ -38,7 +38,7 @@ ForceDistribution DistributedForces(const Plan& plan, const Built& built) {
 
 Table ForceDistributionTable(const Plan& plan, const Built& built, const ForceDistribution& forces) {
   const model::Spacecraft& sc = built.spacecraft();
-  const model::UnitSystem& u = plan.scenario->model.units;
+  const UnitSystem& u = plan.scenario->model.units;
   const std::string fu = u.force + "/(rad/s^2)";
   Table t;
   t.name = "force-distribution";

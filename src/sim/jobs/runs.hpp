@@ -5,8 +5,12 @@
 //   run_nonlinear.cpp   RunLaboratory (Eq. 32), RunNonlinear (Eq. 18, free space and orbit)
 //   run_linear.cpp      RunTabulated (orbit and laboratory, linearised along the reference),
 //                       RunFirstOrder (free space: Eq. 50 at full order, or quasi-modal Eq. 67)
+#include <functional>
+#include <string>
+
 #include "plan.hpp"
 #include "record.hpp"
+#include "scole/dynamics/linearize.hpp"
 
 namespace scole::sim::jobs {
 

@@ -210,7 +210,7 @@ std::string Report(const Plan& plan, const RunRecord& record, double wall_time) 
 namespace {
 
 void ReferenceColumns(const Plan& plan, const RunRecord& record, Table& t) {
-  const model::UnitSystem& u = plan.scenario->model.units;
+  const UnitSystem& u = plan.scenario->model.units;
   const bool tr = plan.reference.translation;
   const std::string angle = tr ? u.length : "rad", moment = tr ? u.force : u.force + " " + u.length;
   Column& time = t.Add("time", "s", "%.6g");
@@ -238,7 +238,7 @@ std::vector<double> Padded(std::vector<double> v, const RunRecord& record) {
 
 Table HistoryTable(const Plan& plan, const RunRecord& record, const Analyses& analyses) {
   const Scenario& s = *plan.scenario;
-  const model::UnitSystem& u = s.model.units;
+  const UnitSystem& u = s.model.units;
   const std::string energy_unit = u.force + " " + u.length;
   Table t;
   t.name = "history";

@@ -1,12 +1,9 @@
 // The run's time histories as PLplot figures (picture_plots.hpp).
 #include "picture_plots.hpp"
 
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <iterator>
 #include <optional>
 
@@ -34,35 +31,6 @@ bool AnyFinite(const History& y) {
   for (double v : y)
     if (std::isfinite(v)) return true;
   return false;
-}
-
-/// A temporary directory, removed with everything in it when this goes out of scope.
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "scole-plot-XXXXXX").string();
-    if (!::mkdtemp(pattern.data())) throw InputError({pattern}, "", "cannot create a temporary directory for the plots");
-    path_ = pattern;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
-
-/// The figure's PNG bytes: WritePlotPng writes files only, so it draws into a temporary one.
-std::string PlotPng(const r::Figure& figure) {
-  const TempDir dir;
-  const std::string file = (dir.path() / "plot.png").string();
-  r::WritePlotPng(figure, file);
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 /// A panel of y against t, one series; nullopt when y is empty or has no finite value.
@@ -200,7 +168,7 @@ std::optional<r::Figure> EigenvalueFigure(const PlotData& d) {
 std::vector<NamedFile> MakePlots(const PlotData& data) {
   std::vector<NamedFile> files;
   auto add = [&](const char* name, const std::optional<r::Figure>& f) {
-    if (f) files.emplace_back(name, PlotPng(*f));
+    if (f) files.emplace_back(name, r::PlotPng(*f));
   };
   add("plot-maneuver.png", ManeuverFigure(data));
   add("plot-energy.png", EnergyFigure(data));

@@ -88,39 +88,6 @@ std::vector<std::vector<int>> MemberChains(const fe::Mesh& mesh) {
   return chains;
 }
 
-void Append(r::TriangleMesh& to, const r::TriangleMesh& m) {
-  const int base = static_cast<int>(to.vertices.size());
-  to.vertices.insert(to.vertices.end(), m.vertices.begin(), m.vertices.end());
-  to.normals.insert(to.normals.end(), m.normals.begin(), m.normals.end());
-  for (int i : m.indices) to.indices.push_back(base + i);
-}
-
-/// A box of half-sides `half` along the columns of `axes` (a rotation) around `center`,
-/// four vertices and one outward normal per face.
-r::TriangleMesh Box(const Vec3& center, const Mat3& axes, const Vec3& half) {
-  r::TriangleMesh m;
-  for (int axis = 0; axis < 3; ++axis)
-    for (int sign : {-1, 1}) {
-      const int a = (axis + 1) % 3, b = (axis + 2) % 3;
-      const int base = static_cast<int>(m.vertices.size());
-      const double ca[4] = {-1, 1, 1, -1}, cb[4] = {-1, -1, 1, 1};
-      Vec3 n = Vec3::Zero();
-      n[axis] = sign;
-      for (int k = 0; k < 4; ++k) {
-        Vec3 c;
-        c[axis] = sign;
-        c[a] = ca[k];
-        c[b] = cb[k];
-        m.vertices.push_back(center + axes * half.cwiseProduct(c));
-        m.normals.push_back(axes * n);
-      }
-      // e_a x e_b = e_axis: the corners above turn counter-clockwise about +axis.
-      const std::array<int, 6> ccw{0, 1, 2, 0, 2, 3}, cw{0, 2, 1, 0, 3, 2};
-      for (int k : sign > 0 ? ccw : cw) m.indices.push_back(base + k);
-    }
-  return m;
-}
-
 /// The reference body when the model has no visual mesh: the uniform box with the body's own
 /// mass and principal inertia (sides a_k^2 = 6 (I_1 + I_2 + I_3 - 2 I_k) / m), at least 1 %
 /// of its longest side thick. SCOLE's plate (13.85 slug; 10.917, 39.747, 50.685 slug ft^2)
@@ -135,7 +102,7 @@ r::TriangleMesh EquivalentBox(const model::RigidBodySpec& b) {
   for (int k = 0; k < 3; ++k) side[k] = std::sqrt(std::max(0.0, 6 * (I.sum() - 2 * I[k]) / b.mass));
   if (!(side.maxCoeff() > 0)) return {};
   side = side.cwiseMax(0.01 * side.maxCoeff());
-  return Box(b.center_of_mass, axes, side / 2);
+  return r::BoxMesh(b.center_of_mass, axes, side / 2);
 }
 
 /// The reference body's visual meshes (URDF), posed in the body frame, or its equivalent box.
@@ -145,39 +112,11 @@ r::TriangleMesh BodyMesh(const model::ModelSpec& spec) {
     r::TriangleMesh m = r::LoadMesh(v.file);
     for (auto& p : m.vertices) p = v.position + v.rotation * v.scale.cwiseProduct(p);
     for (auto& n : m.normals) n = (v.rotation * n.cwiseQuotient(v.scale)).normalized();
-    Append(all, m);
+    r::Append(all, m);
   }
   if (!spec.visual_meshes.empty()) return all;
   const model::RigidBodySpec* b = spec.FindBody(spec.reference_body);
   return b ? EquivalentBox(*b) : r::TriangleMesh{};
-}
-
-/// The edges of a mesh that an outline shows: boundary edges and those between faces meeting
-/// at more than 20 degrees (a quad's diagonal is not one). Vertices are identified by position
-/// (flat-shaded files repeat them per face).
-std::vector<std::array<Vec3, 2>> FeatureEdges(const r::TriangleMesh& m) {
-  std::map<std::array<double, 3>, int> id;
-  auto key = [&](const Vec3& p) { return id.emplace(std::array{p.x(), p.y(), p.z()}, int(id.size())).first->second; };
-  std::map<std::pair<int, int>, std::vector<Vec3>> normals;  // face normals around each edge
-  std::map<std::pair<int, int>, std::array<Vec3, 2>> ends;
-  for (int t = 0; t < m.num_triangles(); ++t) {
-    const std::array<Vec3, 3> p{m.vertices[m.indices[3 * t]], m.vertices[m.indices[3 * t + 1]],
-                                m.vertices[m.indices[3 * t + 2]]};
-    const Vec3 n = (p[1] - p[0]).cross(p[2] - p[0]);
-    if (n.norm() == 0) continue;
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 &a = p[k], &b = p[(k + 1) % 3];
-      const int ia = key(a), ib = key(b);
-      const std::pair e{std::min(ia, ib), std::max(ia, ib)};
-      normals[e].push_back(n.normalized());
-      ends[e] = {a, b};
-    }
-  }
-  const double cos_crease = std::cos(20 * M_PI / 180);
-  std::vector<std::array<Vec3, 2>> out;
-  for (const auto& [e, n] : normals)
-    if (n.size() != 2 || n[0].dot(n[1]) < cos_crease) out.push_back(ends[e]);
-  return out;
 }
 
 Drawing MakeDrawing(const model::Spacecraft& sc) {
@@ -192,7 +131,7 @@ Drawing MakeDrawing(const model::Spacecraft& sc) {
     d.element_is_cable.push_back(d.inertial[e.n1] || d.inertial[e.n2]);
   }
   d.body = BodyMesh(sc.spec());
-  d.body_edges = FeatureEdges(d.body);
+  d.body_edges = r::FeatureEdges(d.body);
   const model::ModelSpec& spec = sc.spec();
   for (const auto& l : spec.lumped_masses)
     if (l.body == spec.reference_body && spec.FindPoint(l.point)) d.body_masses.push_back(spec.FindPoint(l.point)->x);
@@ -335,20 +274,6 @@ std::vector<Vec3> PolylinePoints(const std::vector<r::Scene>& scenes) {
   std::vector<Vec3> out;
   for (const auto& s : scenes)
     for (const auto& l : s.polylines) out.insert(out.end(), l.points.begin(), l.points.end());
-  return out;
-}
-
-/// The images (all of one size) in rows of `columns`, left to right, top to bottom; the cells
-/// of a last, shorter row are left white. columns >= images.size(): side by side.
-r::Image Grid(const std::vector<r::Image>& images, std::size_t columns) {
-  const int w = images.front().width, h = images.front().height;
-  const std::size_t cols = std::min(columns, images.size()), rows = (images.size() + cols - 1) / cols;
-  r::Image out(static_cast<int>(cols) * w, static_cast<int>(rows) * h);
-  std::fill(out.rgba.begin(), out.rgba.end(), std::uint8_t{255});
-  for (std::size_t i = 0; i < images.size(); ++i) {
-    const int x0 = static_cast<int>(i % cols) * w, y0 = static_cast<int>(i / cols) * h;
-    for (int y = 0; y < h; ++y) std::copy_n(images[i].at(0, y), 4 * w, out.at(x0, y0 + y));
-  }
   return out;
 }
 
@@ -518,7 +443,7 @@ void Timelapse(const PicturesConfig& c, const Drawing& d, const model::Spacecraf
             "times differing in the first 3 decimals");
       files.emplace_back(name, r::EncodePng(images.back()));
     }
-    files.emplace_back(stem + ".png", r::EncodePng(Grid(images, images.size())));
+    files.emplace_back(stem + ".png", r::EncodePng(r::Grid(images, images.size())));
   }
 }
 
@@ -636,7 +561,7 @@ std::vector<NamedFile> MakeModePictures(const PicturesConfig& config, const mode
     images.push_back(renderer.Render(scenes[i]));
     files.emplace_back("mode-" + std::to_string(drawn[i] + 1) + ".png", r::EncodePng(images.back()));
   }
-  files.emplace_back("modes.png", r::EncodePng(Grid(images, PicturesConfig::Modes::kColumns)));
+  files.emplace_back("modes.png", r::EncodePng(r::Grid(images, PicturesConfig::Modes::kColumns)));
   if (mc.frames) {
     const auto& fr = config.frames;
     std::vector<r::Scene> frames;
