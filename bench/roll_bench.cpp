@@ -25,7 +25,7 @@ void Run(benchmark::State& state, const scole::sim::Scenario& s) {
   double steps = 0, rhs = 0, energy = 0;
   for (auto _ : state) {
     const auto r = scole::sim::RunSimulationJob(s);
-    benchmark::DoNotOptimize(r.tables.front().columns.data());
+    benchmark::DoNotOptimize(r.tables.front().columns.front().values.data());
     const std::string j = r.summary.Dump();
     steps = std::stod(j.substr(j.find("\"steps\": ") + 9));
     rhs = std::stod(j.substr(j.find("\"rhs_evals\": ") + 13));
@@ -57,7 +57,7 @@ void BM_Roll30ThreeSchemes(benchmark::State& state) {
   if (state.range(0) == 0) s.pictures.reset();
   for (auto _ : state) {
     const auto r = scole::sim::RunSimulationJob(s);
-    benchmark::DoNotOptimize(r.tables.front().columns.data());
+    benchmark::DoNotOptimize(r.tables.front().columns.front().values.data());
   }
 }
 BENCHMARK(BM_Roll30ThreeSchemes)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

@@ -154,8 +154,194 @@ Vec Spacecraft::EnergyShares(const Vec& x) const {
   return total > 0 ? Vec(share / total) : share;
 }
 
+// The steps of building a Spacecraft from its spec (and the suspension's geometry in the
+// laboratory): the mesh with its node roles and reporting groups, the FE matrices, the hybrid
+// coordinates T and T_def (Eqs. 1b, 20b) and what is built from them.
+struct Spacecraft::Assembly {
+  const ModelSpec& spec;
+  const SuspensionGeometry* susp;
+  Spacecraft& sc;
+  const RigidBodySpec& body;
+  std::map<std::string, int> node_of_point;
+  int joint_node = -1, top_node = -1;
+
+  bool IsSuspension(const MemberSpec& m) const {
+    if (!spec.suspension) return false;
+    for (const auto& n : spec.suspension->members)
+      if (n == m.name) return true;
+    return false;
+  }
+  int GroupIndex(const std::string& g) {
+    for (std::size_t i = 0; i < sc.groups_.size(); ++i)
+      if (sc.groups_[i] == g) return static_cast<int>(i);
+    sc.groups_.push_back(g);
+    return static_cast<int>(sc.groups_.size()) - 1;
+  }
+  bool Attached(const std::string& p) const {
+    for (const auto& a : body.attached)
+      if (a == p) return true;
+    return false;
+  }
+  int NodeOf(const std::string& p) {
+    auto it = node_of_point.find(p);
+    if (it != node_of_point.end()) return it->second;
+    const int n = sc.mesh_.AddNode(spec.FindPoint(p)->x);
+    sc.roles_.push_back(Attached(p) ? NodeRole::kBodyAttached : NodeRole::kAppendage);
+    node_of_point[p] = n;
+    return n;
+  }
+  void AddMember(const MemberSpec& m, int n1, int n2, NodeRole inner) {
+    const fe::BeamSection& sec = spec.FindSection(m.section)->section;
+    const Vec3 axis = sc.mesh_.nodes[n2] - sc.mesh_.nodes[n1];
+    const Vec3 ref = m.reference ? *m.reference : DefaultReference(axis);
+    const int before = sc.mesh_.num_nodes();
+    const auto ids = sc.mesh_.AddMember(n1, n2, m.elements * spec.refinement, sec, ref,
+                                        static_cast<int>(&m - spec.members.data()));
+    for (int i = before; i < sc.mesh_.num_nodes(); ++i) sc.roles_.push_back(inner);
+    for (std::size_t k = 0; k < ids.size(); ++k) sc.element_group_.push_back(GroupIndex(m.group));
+  }
+
+  // The mesh: members, lumped masses, then the cable between the ceiling and the joint.
+  void Mesh() {
+    // Reporting groups: the body first, member groups in order of appearance, lumped masses.
+    sc.groups_.push_back(body.name);
+    for (const auto& m : spec.members)
+      if (!IsSuspension(m) || susp) GroupIndex(m.group);
+    const int lumped_group = GroupIndex("lumped_masses");
+    for (const auto& m : spec.members)
+      if (!IsSuspension(m)) AddMember(m, NodeOf(m.from), NodeOf(m.to), NodeRole::kAppendage);
+    for (const auto& l : spec.lumped_masses)
+      if (l.body.empty()) {
+        sc.mesh_.point_masses.push_back({NodeOf(l.point), l.mass, Mat3::Zero()});
+        sc.point_mass_group_.push_back(lumped_group);
+      }
+    if (!susp) return;
+    const SuspensionSpec& s = *spec.suspension;
+    top_node = sc.mesh_.AddNode(susp->top);
+    sc.roles_.push_back(NodeRole::kSupport);
+    joint_node = sc.mesh_.AddNode(susp->joint);
+    sc.roles_.push_back(NodeRole::kSuspension);
+    for (const auto& m : spec.members) {
+      if (!IsSuspension(m)) continue;
+      const int a = (m.from == s.support.point) ? top_node : joint_node;
+      const int b = (m.to == s.support.point) ? top_node : joint_node;
+      AddMember(m, a, b, NodeRole::kSuspension);
+    }
+  }
+
+  // The FE mass (with the reference body's) and stiffness in the full DOFs.
+  void FullMatrices() {
+    const int nn = sc.mesh_.num_nodes();
+    sc.n_full_ = 6 * nn + 6;
+    sc.body_dof_ = 6 * nn;
+    const MassProperties bm = BodyMass(spec);
+    sc.body_mass_ = fe::RigidBodyMass(bm.mass, bm.center_of_mass, bm.inertia_com);
+    SpMat Mb(sc.n_full_, sc.n_full_);
+    std::vector<Triplet> t;
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < 6; ++c) t.emplace_back(sc.body_dof_ + r, sc.body_dof_ + c, sc.body_mass_(r, c));
+    Mb.setFromTriplets(t.begin(), t.end());
+    sc.M_full_ = fe::AssembleMass(sc.mesh_, sc.n_full_) + Mb;
+    sc.K_full_ = fe::AssembleStiffness(sc.mesh_, sc.n_full_);
+  }
+
+  // Two maps with the same coordinates: T (all motion) and T_def (what strains the members).
+  // They differ by the rigid motion of body and appendage.
+  struct Maps {
+    fe::Reduction T, D;
+    int Add() {
+      D.Add();
+      return T.Add();
+    }
+    void Set(int dof, int coord, double c, bool deforms) {
+      T.Set(dof, coord, c);
+      if (deforms) D.Set(dof, coord, c);
+    }
+  };
+
+  // The laboratory's first coordinates: the cable's translations and rotations (eta), the
+  // joint's translation among them. Returns where the joint's translation starts.
+  int CableCoordinates(Maps& m) {
+    const SuspensionSpec& s = *spec.suspension;
+    int first_translation = -1;
+    for (int i = 0; i < sc.mesh_.num_nodes(); ++i) {
+      if (sc.roles_[i] == NodeRole::kSupport) {
+        for (int k = 0; k < 3; ++k)
+          if (s.support.free[k]) m.Set(6 * i + 3 + k, m.Add(), 1.0, true);
+      } else if (sc.roles_[i] == NodeRole::kSuspension) {
+        const int c0 = m.T.num_coords();
+        for (int k = 0; k < 3; ++k) m.Set(6 * i + k, m.Add(), 1.0, true);
+        if (i == joint_node) first_translation = c0;
+        for (int k = 0; k < 3; ++k)
+          if (i != joint_node || s.joint.free[k]) m.Set(6 * i + 3 + k, m.Add(), 1.0, true);
+      }
+    }
+    return first_translation;
+  }
+
+  // Hybrid coordinates: [R | beta | q] in free space, [eta | beta | q] in the laboratory.
+  void Hybrid() {
+    const int nn = sc.mesh_.num_nodes();
+    Maps m{fe::Reduction(sc.n_full_), fe::Reduction(sc.n_full_)};
+    int first_translation = -1;  // coordinates that translate the body: R, or w_B
+    if (susp) {
+      first_translation = CableCoordinates(m);
+      sc.n_eta_ = m.T.num_coords();
+      sc.n_first_ = sc.n_eta_;
+      sc.pivot_ = susp->joint;
+    } else {
+      first_translation = m.T.num_coords();
+      for (int k = 0; k < 3; ++k) m.Add();
+      sc.n_first_ = 3;
+      sc.pivot_ = Vec3::Zero();
+    }
+    const int beta = m.T.num_coords();
+    for (int k = 0; k < 3; ++k) m.Add();
+    if (susp)  // rotations the joint ties: the cable end turns with the body
+      for (int k = 0; k < 3; ++k)
+        if (!spec.suspension->joint.free[k]) m.Set(6 * joint_node + 3 + k, beta + k, 1.0, true);
+    const int q = m.T.num_coords();
+    for (int i = 0; i < nn; ++i)
+      if (sc.roles_[i] == NodeRole::kAppendage)
+        for (int k = 0; k < 6; ++k) m.Set(6 * i + k, m.Add(), 1.0, true);
+    sc.n_q_ = m.T.num_coords() - q;
+    // Rigid motion of every body and appendage DOF: translation with the body, rotation beta
+    // about the pivot (Eqs. 1b, 20b).
+    auto rigid = [&](int dof, const Vec3& x) {
+      const Mat3 C = -math::Cross(x - sc.pivot_);
+      for (int r = 0; r < 3; ++r) {
+        m.Set(dof + r, first_translation + r, 1.0, false);
+        for (int c = 0; c < 3; ++c) m.Set(dof + r, beta + c, C(r, c), false);
+        m.Set(dof + 3 + r, beta + r, 1.0, false);
+      }
+    };
+    for (int i = 0; i < nn; ++i)
+      if (sc.roles_[i] == NodeRole::kAppendage || sc.roles_[i] == NodeRole::kBodyAttached)
+        rigid(6 * i, sc.mesh_.nodes[i]);
+    rigid(sc.body_dof_, Vec3::Zero());
+    sc.T_ = m.T.Matrix();
+    sc.T_def_ = m.D.Matrix();
+    sc.M_ = sc.T_.transpose() * sc.M_full_ * sc.T_;
+    sc.K_ = sc.T_def_.transpose() * sc.K_full_ * sc.T_def_;
+    const Mat E3 = sc.RigidField(Vec3::Zero()).leftCols(3);
+    const SpMat Pq = sc.T_def_.middleCols(q, sc.n_q_);
+    sc.Phi_bar_ = E3.transpose() * (sc.M_full_ * Pq);
+  }
+
+  static Spacecraft Build(const ModelSpec& spec, const SuspensionGeometry* susp) {
+    Spacecraft sc;
+    sc.spec_ = spec;
+    sc.suspended_ = susp != nullptr;
+    Assembly a{spec, susp, sc, *spec.FindBody(spec.reference_body), {}, -1, -1};
+    a.Mesh();
+    a.FullMatrices();
+    a.Hybrid();
+    return sc;
+  }
+};
+
 Spacecraft Spacecraft::Build(const ModelSpec& spec, const BuildOptions& opt) {
-  Spacecraft free = Assemble(spec, nullptr);
+  Spacecraft free = Assembly::Build(spec, nullptr);
   if (!opt.with_suspension) return free;
   if (!spec.suspension)
     throw InputError(Where(spec), "suspension", "the laboratory environment needs a suspension",
@@ -198,163 +384,9 @@ Spacecraft Spacecraft::Build(const ModelSpec& spec, const BuildOptions& opt) {
     geo.g_dir = dir;
   }
   geo.top = geo.joint - cable_length * geo.g_dir;
-  Spacecraft lab = Assemble(spec, &geo);
+  Spacecraft lab = Assembly::Build(spec, &geo);
   lab.g_dir_ = geo.g_dir;
   return lab;
-}
-
-Spacecraft Spacecraft::Assemble(const ModelSpec& spec, const SuspensionGeometry* susp) {
-  Spacecraft sc;
-  sc.spec_ = spec;
-  sc.suspended_ = susp != nullptr;
-  const RigidBodySpec& body = *spec.FindBody(spec.reference_body);
-  auto is_suspension = [&](const MemberSpec& m) {
-    if (!spec.suspension) return false;
-    for (const auto& n : spec.suspension->members)
-      if (n == m.name) return true;
-    return false;
-  };
-  // Reporting groups: the body first, member groups in order of appearance, lumped masses.
-  sc.groups_.push_back(body.name);
-  auto group_index = [&](const std::string& g) {
-    for (std::size_t i = 0; i < sc.groups_.size(); ++i)
-      if (sc.groups_[i] == g) return static_cast<int>(i);
-    sc.groups_.push_back(g);
-    return static_cast<int>(sc.groups_.size()) - 1;
-  };
-  for (const auto& m : spec.members)
-    if (!is_suspension(m) || susp) group_index(m.group);
-  const int lumped_group = group_index("lumped_masses");
-
-  std::map<std::string, int> node_of_point;
-  auto attached = [&](const std::string& p) {
-    for (const auto& a : body.attached)
-      if (a == p) return true;
-    return false;
-  };
-  auto node_of = [&](const std::string& p) {
-    auto it = node_of_point.find(p);
-    if (it != node_of_point.end()) return it->second;
-    const int n = sc.mesh_.AddNode(spec.FindPoint(p)->x);
-    sc.roles_.push_back(attached(p) ? NodeRole::kBodyAttached : NodeRole::kAppendage);
-    node_of_point[p] = n;
-    return n;
-  };
-  auto add_member = [&](const MemberSpec& m, int n1, int n2, NodeRole inner) {
-    const fe::BeamSection& sec = spec.FindSection(m.section)->section;
-    const Vec3 axis = sc.mesh_.nodes[n2] - sc.mesh_.nodes[n1];
-    const Vec3 ref = m.reference ? *m.reference : DefaultReference(axis);
-    const int before = sc.mesh_.num_nodes();
-    const auto ids = sc.mesh_.AddMember(n1, n2, m.elements * spec.refinement, sec, ref,
-                                        static_cast<int>(&m - spec.members.data()));
-    for (int i = before; i < sc.mesh_.num_nodes(); ++i) sc.roles_.push_back(inner);
-    for (std::size_t k = 0; k < ids.size(); ++k) sc.element_group_.push_back(group_index(m.group));
-  };
-  for (const auto& m : spec.members)
-    if (!is_suspension(m)) add_member(m, node_of(m.from), node_of(m.to), NodeRole::kAppendage);
-  for (const auto& l : spec.lumped_masses)
-    if (l.body.empty()) {
-      sc.mesh_.point_masses.push_back({node_of(l.point), l.mass, Mat3::Zero()});
-      sc.point_mass_group_.push_back(lumped_group);
-    }
-  int joint_node = -1, top_node = -1;
-  if (susp) {
-    const SuspensionSpec& s = *spec.suspension;
-    top_node = sc.mesh_.AddNode(susp->top);
-    sc.roles_.push_back(NodeRole::kSupport);
-    joint_node = sc.mesh_.AddNode(susp->joint);
-    sc.roles_.push_back(NodeRole::kSuspension);
-    for (const auto& m : spec.members) {
-      if (!is_suspension(m)) continue;
-      const int a = (m.from == s.support.point) ? top_node : joint_node;
-      const int b = (m.to == s.support.point) ? top_node : joint_node;
-      add_member(m, a, b, NodeRole::kSuspension);
-    }
-  }
-
-  const int nn = sc.mesh_.num_nodes();
-  sc.n_full_ = 6 * nn + 6;
-  sc.body_dof_ = 6 * nn;
-  const MassProperties bm = BodyMass(spec);
-  sc.body_mass_ = fe::RigidBodyMass(bm.mass, bm.center_of_mass, bm.inertia_com);
-  {
-    SpMat Mb(sc.n_full_, sc.n_full_);
-    std::vector<Triplet> t;
-    for (int r = 0; r < 6; ++r)
-      for (int c = 0; c < 6; ++c) t.emplace_back(sc.body_dof_ + r, sc.body_dof_ + c, sc.body_mass_(r, c));
-    Mb.setFromTriplets(t.begin(), t.end());
-    sc.M_full_ = fe::AssembleMass(sc.mesh_, sc.n_full_) + Mb;
-  }
-  sc.K_full_ = fe::AssembleStiffness(sc.mesh_, sc.n_full_);
-
-  // Hybrid coordinates. Two maps with the same coordinates: T (all motion) and T_def (what
-  // strains the members). They differ by the rigid motion of body and appendage.
-  fe::Reduction T(sc.n_full_), D(sc.n_full_);
-  auto add = [&]() {
-    D.Add();
-    return T.Add();
-  };
-  auto set = [&](int dof, int coord, double c, bool deforms) {
-    T.Set(dof, coord, c);
-    if (deforms) D.Set(dof, coord, c);
-  };
-  int first_translation = -1;  // coordinates that translate the body: R, or w_B
-  if (susp) {
-    const SuspensionSpec& s = *spec.suspension;
-    for (int i = 0; i < nn; ++i) {
-      if (sc.roles_[i] == NodeRole::kSupport) {
-        for (int k = 0; k < 3; ++k)
-          if (s.support.free[k]) set(6 * i + 3 + k, add(), 1.0, true);
-      } else if (sc.roles_[i] == NodeRole::kSuspension) {
-        const int c0 = T.num_coords();
-        for (int k = 0; k < 3; ++k) set(6 * i + k, add(), 1.0, true);
-        if (i == joint_node) first_translation = c0;
-        for (int k = 0; k < 3; ++k)
-          if (i != joint_node || s.joint.free[k]) set(6 * i + 3 + k, add(), 1.0, true);
-      }
-    }
-    sc.n_eta_ = T.num_coords();
-    sc.n_first_ = sc.n_eta_;
-    sc.pivot_ = susp->joint;
-  } else {
-    first_translation = T.num_coords();
-    for (int k = 0; k < 3; ++k) add();
-    sc.n_first_ = 3;
-    sc.pivot_ = Vec3::Zero();
-  }
-  const int beta = T.num_coords();
-  for (int k = 0; k < 3; ++k) add();
-  if (susp)  // rotations the joint ties: the cable end turns with the body
-    for (int k = 0; k < 3; ++k)
-      if (!spec.suspension->joint.free[k]) set(6 * joint_node + 3 + k, beta + k, 1.0, true);
-  const int q = T.num_coords();
-  for (int i = 0; i < nn; ++i)
-    if (sc.roles_[i] == NodeRole::kAppendage)
-      for (int k = 0; k < 6; ++k) set(6 * i + k, add(), 1.0, true);
-  sc.n_q_ = T.num_coords() - q;
-  // Rigid motion of every body and appendage DOF: translation with the body, rotation beta
-  // about the pivot (Eqs. 1b, 20b).
-  auto rigid = [&](int dof, const Vec3& x) {
-    const Mat3 C = -math::Cross(x - sc.pivot_);
-    for (int r = 0; r < 3; ++r) {
-      set(dof + r, first_translation + r, 1.0, false);
-      for (int c = 0; c < 3; ++c) set(dof + r, beta + c, C(r, c), false);
-      set(dof + 3 + r, beta + r, 1.0, false);
-    }
-  };
-  for (int i = 0; i < nn; ++i)
-    if (sc.roles_[i] == NodeRole::kAppendage || sc.roles_[i] == NodeRole::kBodyAttached)
-      rigid(6 * i, sc.mesh_.nodes[i]);
-  rigid(sc.body_dof_, Vec3::Zero());
-
-  sc.T_ = T.Matrix();
-  sc.T_def_ = D.Matrix();
-  sc.M_ = sc.T_.transpose() * sc.M_full_ * sc.T_;
-  sc.K_ = sc.T_def_.transpose() * sc.K_full_ * sc.T_def_;
-  const Mat E3 = sc.RigidField(Vec3::Zero()).leftCols(3);
-  const SpMat Pq = sc.T_def_.middleCols(q, sc.n_q_);
-  sc.Phi_bar_ = E3.transpose() * (sc.M_full_ * Pq);
-  return sc;
 }
 
 }  // namespace scole::model

@@ -123,6 +123,7 @@ struct Renderer::Impl {
   }
   void MakeCurrent(int w, int h);
   void Draw(const Scene& scene, int k);
+  void DrawLit(const Scene& scene);  // meshes, tubes, solids
   Image Downsample(int width, int height, int k) const;
 };
 
@@ -142,14 +143,12 @@ void Renderer::Impl::MakeCurrent(int w, int h) {
                              " buffer (image size x supersampling)", "OSMesa");
 }
 
-void Renderer::Impl::Draw(const Scene& scene, int k) {
+namespace {
+
+// The projection, with clip depths from the scene's bounding sphere along the view direction.
+void SetProjection(const Scene& scene) {
   const Camera& cam = scene.camera;
   const ImageOptions& img = scene.image;
-  glViewport(0, 0, buffer_width, buffer_height);
-  glClearColor(img.background.r, img.background.g, img.background.b, img.background.a);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-
-  // Clip depths: the scene's bounding sphere, measured along the view direction.
   const BoundingBox box = Bounds(scene);
   const Vec3 f = cam.ViewDirection();
   const Vec3 eye = cam.projection == Camera::Projection::kPerspective ? cam.eye : cam.target;
@@ -167,9 +166,12 @@ void Renderer::Impl::Draw(const Scene& scene, int k) {
   const double aspect = double(img.width) / img.height;
   glMatrixMode(GL_PROJECTION);
   glLoadMatrixd(ProjectionMatrix(cam, aspect, near, far).data());
+}
 
+// Fixed lights and materials, the light in eye space: from the viewer's upper left.
+void SetLighting() {
   glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();  // the light is fixed in eye space: from the viewer's upper left
+  glLoadIdentity();
   const GLfloat light_dir[4] = {-0.35f, 0.5f, 1.0f, 0.0f};
   const GLfloat diffuse[4] = {0.75f, 0.75f, 0.75f, 1}, specular[4] = {0.25f, 0.25f, 0.25f, 1};
   const GLfloat ambient[4] = {0.3f, 0.3f, 0.3f, 1};
@@ -189,10 +191,30 @@ void Renderer::Impl::Draw(const Scene& scene, int k) {
   glDepthFunc(GL_LEQUAL);  // equal depth: the later item wins
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  glLoadMatrixd(ViewMatrix(cam).data());
+}
 
-  glEnable(GL_LIGHTING);
-  glEnableClientState(GL_VERTEX_ARRAY);
+// Polylines are hidden by the lit items but do not write depth: among themselves the later
+// one covers the earlier (dashed and solid lines at the same depth do not rasterise to the
+// same depths, the stipple cuts the line into pieces).
+void DrawPolylines(const Scene& scene, int k) {
+  glDepthMask(GL_FALSE);
+  for (const Polyline& p : scene.polylines) {
+    if (p.points.empty()) continue;
+    SetColor(p.color);
+    glLineWidth(static_cast<GLfloat>(p.width * k));
+    if (p.dashed) {  // 0x5555: alternate on/off bits, each stretched to one dash
+      glEnable(GL_LINE_STIPPLE);
+      glLineStipple(std::clamp(static_cast<int>(std::lround(p.dash * k)), 1, 256), 0x5555);
+    }
+    glVertexPointer(3, GL_DOUBLE, sizeof(Vec3), p.points.data());
+    glDrawArrays(GL_LINE_STRIP, 0, static_cast<GLsizei>(p.points.size()));
+    glDisable(GL_LINE_STIPPLE);
+  }
+}
+
+}  // namespace
+
+void Renderer::Impl::DrawLit(const Scene& scene) {
   glEnableClientState(GL_NORMAL_ARRAY);
   for (const TriangleMesh& m : scene.meshes) {
     SetColor(m.color);
@@ -220,27 +242,23 @@ void Renderer::Impl::Draw(const Scene& scene, int k) {
     glPopMatrix();
   }
   glDisableClientState(GL_NORMAL_ARRAY);
-  glDisable(GL_LIGHTING);
+}
 
-  // Polylines are hidden by the lit items but do not write depth: among themselves the later
-  // one covers the earlier (dashed and solid lines at the same depth do not rasterise to the
-  // same depths, the stipple cuts the line into pieces).
-  glDepthMask(GL_FALSE);
-  for (const Polyline& p : scene.polylines) {
-    if (p.points.empty()) continue;
-    SetColor(p.color);
-    glLineWidth(static_cast<GLfloat>(p.width * k));
-    if (p.dashed) {  // 0x5555: alternate on/off bits, each stretched to one dash
-      glEnable(GL_LINE_STIPPLE);
-      glLineStipple(std::clamp(static_cast<int>(std::lround(p.dash * k)), 1, 256), 0x5555);
-    }
-    glVertexPointer(3, GL_DOUBLE, sizeof(Vec3), p.points.data());
-    glDrawArrays(GL_LINE_STRIP, 0, static_cast<GLsizei>(p.points.size()));
-    glDisable(GL_LINE_STIPPLE);
-  }
+void Renderer::Impl::Draw(const Scene& scene, int k) {
+  const ImageOptions& img = scene.image;
+  glViewport(0, 0, buffer_width, buffer_height);
+  glClearColor(img.background.r, img.background.g, img.background.b, img.background.a);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  SetProjection(scene);
+  SetLighting();
+  glLoadMatrixd(ViewMatrix(scene.camera).data());
+  glEnable(GL_LIGHTING);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  DrawLit(scene);
+  glDisable(GL_LIGHTING);
+  DrawPolylines(scene, k);
   glDisableClientState(GL_VERTEX_ARRAY);
   glDepthMask(GL_TRUE);
-
   glFinish();
   if (const GLenum e = glGetError(); e != GL_NO_ERROR)
     throw NumericalError("GL error while drawing the scene", GlErrorName(e));

@@ -79,9 +79,9 @@ void ImageOptions::Validate() const {
   CheckColor(background, "image.background");
 }
 
-void Scene::Validate() const {
-  image.Validate();
-  const Camera& c = camera;
+namespace {
+
+void CheckCamera(const Camera& c) {
   if (!Finite(c.target) || !Finite(c.up) || !Finite(c.direction) || !Finite(c.eye))
     Bad("scene.camera", "non-finite camera vector");
   const Vec3 f = c.projection == Camera::Projection::kOrthographic ? c.direction : Vec3(c.target - c.eye);
@@ -92,53 +92,63 @@ void Scene::Validate() const {
     Bad("scene.camera.half_height", "must be positive", std::to_string(c.half_height));
   if (c.projection == Camera::Projection::kPerspective && !(c.fov_y > 0 && c.fov_y < 180))
     Bad("scene.camera.fov_y", "out of range", std::to_string(c.fov_y), "0 < fov_y < 180 [deg]");
+}
 
-  for (std::size_t i = 0; i < meshes.size(); ++i) {
-    const TriangleMesh& m = meshes[i];
-    if (m.normals.size() != m.vertices.size())
-      Bad(Item("meshes", i, "normals"), "one normal per vertex needed",
-          std::to_string(m.normals.size()) + " normals, " + std::to_string(m.vertices.size()) + " vertices");
-    if (m.indices.size() % 3 != 0) Bad(Item("meshes", i, "indices"), "not a multiple of 3");
-    for (int k : m.indices)
-      if (k < 0 || k >= static_cast<int>(m.vertices.size()))
-        Bad(Item("meshes", i, "indices"), "vertex index out of range", std::to_string(k));
-    for (std::size_t k = 0; k < m.vertices.size(); ++k)
-      if (!Finite(m.vertices[k]) || !Finite(m.normals[k]))
-        Bad(Item("meshes", i, "vertices"), "non-finite vertex or normal", std::to_string(k));
-    CheckColor(m.color, Item("meshes", i, ""));
-  }
-  for (std::size_t i = 0; i < tubes.size(); ++i) {
-    if (!Finite(tubes[i].a) || !Finite(tubes[i].b)) Bad(Item("tubes", i, "a"), "non-finite end point");
-    if (!(tubes[i].radius > 0 && std::isfinite(tubes[i].radius)))
-      Bad(Item("tubes", i, "radius"), "must be positive", std::to_string(tubes[i].radius));
-    CheckColor(tubes[i].color, Item("tubes", i, ""));
-  }
-  for (std::size_t i = 0; i < solids.size(); ++i) {
-    if (!Finite(solids[i].center)) Bad(Item("solids", i, "center"), "non-finite");
-    if (!(solids[i].size > 0 && std::isfinite(solids[i].size)))
-      Bad(Item("solids", i, "size"), "must be positive", std::to_string(solids[i].size));
-    CheckColor(solids[i].color, Item("solids", i, ""));
-  }
-  for (std::size_t i = 0; i < polylines.size(); ++i) {
-    const Polyline& p = polylines[i];
-    for (const Vec3& x : p.points)
-      if (!Finite(x)) Bad(Item("polylines", i, "points"), "non-finite point");
-    // GL limits at the supersampled size: line width <= 255 px, stipple factor <= 256 px.
-    const int k = image.supersampling;
-    if (!(p.width > 0 && p.width * k <= 255))
-      Bad(Item("polylines", i, "width"), "out of range", std::to_string(p.width),
-          "0 < width <= " + std::to_string(255 / k) + " [px] at supersampling " + std::to_string(k));
-    if (p.dashed && !(p.dash * k >= 1 && p.dash * k <= 256))
-      Bad(Item("polylines", i, "dash"), "out of range", std::to_string(p.dash),
-          "1 to " + std::to_string(256 / k) + " [px] at supersampling " + std::to_string(k));
-    CheckColor(p.color, Item("polylines", i, ""));
-  }
-  for (std::size_t i = 0; i < labels.size(); ++i) {
-    const Label& l = labels[i];
-    if (!std::isfinite(l.x) || !std::isfinite(l.y)) Bad(Item("labels", i, "x"), "non-finite position");
-    if (!(l.size >= 1 && l.size <= 512)) Bad(Item("labels", i, "size"), "out of range", std::to_string(l.size), "1 to 512 [px]");
-    CheckColor(l.color, Item("labels", i, ""));
-  }
+void CheckMesh(const TriangleMesh& m, std::size_t i) {
+  if (m.normals.size() != m.vertices.size())
+    Bad(Item("meshes", i, "normals"), "one normal per vertex needed",
+        std::to_string(m.normals.size()) + " normals, " + std::to_string(m.vertices.size()) + " vertices");
+  if (m.indices.size() % 3 != 0) Bad(Item("meshes", i, "indices"), "not a multiple of 3");
+  for (int k : m.indices)
+    if (k < 0 || k >= static_cast<int>(m.vertices.size()))
+      Bad(Item("meshes", i, "indices"), "vertex index out of range", std::to_string(k));
+  for (std::size_t k = 0; k < m.vertices.size(); ++k)
+    if (!Finite(m.vertices[k]) || !Finite(m.normals[k]))
+      Bad(Item("meshes", i, "vertices"), "non-finite vertex or normal", std::to_string(k));
+  CheckColor(m.color, Item("meshes", i, ""));
+}
+
+void CheckTube(const Tube& t, std::size_t i) {
+  if (!Finite(t.a) || !Finite(t.b)) Bad(Item("tubes", i, "a"), "non-finite end point");
+  if (!(t.radius > 0 && std::isfinite(t.radius))) Bad(Item("tubes", i, "radius"), "must be positive", std::to_string(t.radius));
+  CheckColor(t.color, Item("tubes", i, ""));
+}
+
+void CheckSolid(const Solid& s, std::size_t i) {
+  if (!Finite(s.center)) Bad(Item("solids", i, "center"), "non-finite");
+  if (!(s.size > 0 && std::isfinite(s.size))) Bad(Item("solids", i, "size"), "must be positive", std::to_string(s.size));
+  CheckColor(s.color, Item("solids", i, ""));
+}
+
+// GL limits at the supersampled size: line width <= 255 px, stipple factor <= 256 px.
+void CheckPolyline(const Polyline& p, std::size_t i, int k) {
+  for (const Vec3& x : p.points)
+    if (!Finite(x)) Bad(Item("polylines", i, "points"), "non-finite point");
+  if (!(p.width > 0 && p.width * k <= 255))
+    Bad(Item("polylines", i, "width"), "out of range", std::to_string(p.width),
+        "0 < width <= " + std::to_string(255 / k) + " [px] at supersampling " + std::to_string(k));
+  if (p.dashed && !(p.dash * k >= 1 && p.dash * k <= 256))
+    Bad(Item("polylines", i, "dash"), "out of range", std::to_string(p.dash),
+        "1 to " + std::to_string(256 / k) + " [px] at supersampling " + std::to_string(k));
+  CheckColor(p.color, Item("polylines", i, ""));
+}
+
+void CheckLabel(const Label& l, std::size_t i) {
+  if (!std::isfinite(l.x) || !std::isfinite(l.y)) Bad(Item("labels", i, "x"), "non-finite position");
+  if (!(l.size >= 1 && l.size <= 512)) Bad(Item("labels", i, "size"), "out of range", std::to_string(l.size), "1 to 512 [px]");
+  CheckColor(l.color, Item("labels", i, ""));
+}
+
+}  // namespace
+
+void Scene::Validate() const {
+  image.Validate();
+  CheckCamera(camera);
+  for (std::size_t i = 0; i < meshes.size(); ++i) CheckMesh(meshes[i], i);
+  for (std::size_t i = 0; i < tubes.size(); ++i) CheckTube(tubes[i], i);
+  for (std::size_t i = 0; i < solids.size(); ++i) CheckSolid(solids[i], i);
+  for (std::size_t i = 0; i < polylines.size(); ++i) CheckPolyline(polylines[i], i, image.supersampling);
+  for (std::size_t i = 0; i < labels.size(); ++i) CheckLabel(labels[i], i);
 }
 
 BoundingBox Bounds(const Scene& scene) {

@@ -202,7 +202,7 @@ TEST(io_Json, ParseReadsBackWhatDumpWrites) {
   j["validity"]["small_motion"] = true;
   j["text"] = "a \"quoted\" \\ line\nand a tab\t\x01";
   j["none"] = Json();
-  j["matrix"] = Mat::Identity(2, 2);
+  j["matrix"] = Mat(Mat::Identity(2, 2));
   const std::string text = j.Dump();
   EXPECT_EQ(Json::Parse(text, "summary.json").Dump(), text);
   const Json back = Json::Parse(text, "summary.json");

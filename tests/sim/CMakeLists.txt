@@ -4,5 +4,4 @@
 set(lsan "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0")
 scole_test(sim_pictures_test pictures_test.cpp ENVIRONMENT ${lsan})
 scole_test(sim_format_test format_test.cpp)
-target_include_directories(sim_format_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 scole_test(sim_build_cache_test build_cache_test.cpp)

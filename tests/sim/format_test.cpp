@@ -1,4 +1,4 @@
-// Fmt (src/sim/format.hpp) writes the results tables; its std::to_chars path for "%.Ng" must
+// Fmt (scole/core/format.hpp) writes the results tables; its std::to_chars path for "%.Ng" must
 // give exactly printf's characters (no tolerance: the files are compared byte for byte
 // across versions), including the special values.
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include <limits>
 #include <random>
 
-#include "sim/format.hpp"
+#include "scole/core/format.hpp"
 
 namespace {
 
@@ -28,13 +28,13 @@ TEST(sim_Format, GeneralFormatIsPrintfs) {
   std::uniform_int_distribution<int> expo(-40, 40);
   for (int i = 0; i < 2000; ++i) values.push_back(mant(gen) * std::pow(10.0, expo(gen)));
   for (const char* f : {"%.3g", "%.6g", "%.8g", "%.9g", "%.10g", "%.12g", "%.17g"})
-    for (double v : values) EXPECT_EQ(Printf(f, v), scole::sim::detail::Fmt(f, v)) << f << " " << v;
+    for (double v : values) EXPECT_EQ(Printf(f, v), scole::Fmt(f, v)) << f << " " << v;
 }
 
 TEST(sim_Format, OtherFormatsGoThroughPrintf) {
-  EXPECT_EQ("3.14", scole::sim::detail::Fmt("%.2f", 3.14159));
-  EXPECT_EQ("1.00e+03", scole::sim::detail::Fmt("%.2e", 1000.0));
-  EXPECT_EQ("12%", scole::sim::detail::Fmt("%.0f%%", 12.3));
+  EXPECT_EQ("3.14", scole::Fmt("%.2f", 3.14159));
+  EXPECT_EQ("1.00e+03", scole::Fmt("%.2e", 1000.0));
+  EXPECT_EQ("12%", scole::Fmt("%.0f%%", 12.3));
 }
 
 }  // namespace

@@ -90,7 +90,8 @@ class Spacecraft {
   struct SuspensionGeometry {
     Vec3 joint, top, g_dir;  // B, ceiling point, unit gravity direction; body frame
   };
-  static Spacecraft Assemble(const ModelSpec& spec, const SuspensionGeometry* susp);
+  struct Assembly;  // builds one (spacecraft.cpp): mesh, FE matrices, hybrid coordinates
+  friend struct Assembly;
 
   ModelSpec spec_;
   fe::Mesh mesh_;
