@@ -26,37 +26,44 @@ void Axpy(Real a, const Real* x, Real* y, sunindextype n) {  // y += a x
   }
 }
 
-void LinearSum(Real a, N_Vector xv, Real b, N_Vector yv, N_Vector zv) {
-  const sunindextype n = Len(xv);
-  const Real *x = D(xv), *y = D(yv);
-  Real* z = D(zv);
-  if (b == 1 && zv == yv) return Axpy(a, x, z, n);
-  if (a == 1 && zv == xv) return Axpy(b, y, z, n);
+// The cases of N_VLinearSum_Serial with a coefficient of +-1 (none of them multiplies by
+// it); false when neither is.
+bool LinearSumUnit(Real a, const Real* x, Real b, const Real* y, Real* z, sunindextype n) {
   if (a == 1 && b == 1) {
     for (sunindextype i = 0; i < n; ++i) z[i] = x[i] + y[i];
-    return;
+    return true;
   }
   bool test = false;
   if ((test = (a == 1 && b == -1)) || (a == -1 && b == 1)) {  // z = v2 - v1
     const Real* v1 = test ? y : x;
     const Real* v2 = test ? x : y;
     for (sunindextype i = 0; i < n; ++i) z[i] = v2[i] - v1[i];
-    return;
+    return true;
   }
   if ((test = (a == 1)) || b == 1) {  // z = c v1 + v2
     const Real c = test ? b : a;
     const Real* v1 = test ? y : x;
     const Real* v2 = test ? x : y;
     for (sunindextype i = 0; i < n; ++i) z[i] = c * v1[i] + v2[i];
-    return;
+    return true;
   }
   if ((test = (a == -1)) || b == -1) {  // z = c v1 - v2
     const Real c = test ? b : a;
     const Real* v1 = test ? y : x;
     const Real* v2 = test ? x : y;
     for (sunindextype i = 0; i < n; ++i) z[i] = c * v1[i] - v2[i];
-    return;
+    return true;
   }
+  return false;
+}
+
+void LinearSum(Real a, N_Vector xv, Real b, N_Vector yv, N_Vector zv) {
+  const sunindextype n = Len(xv);
+  const Real *x = D(xv), *y = D(yv);
+  Real* z = D(zv);
+  if (b == 1 && zv == yv) return Axpy(a, x, z, n);
+  if (a == 1 && zv == xv) return Axpy(b, y, z, n);
+  if (LinearSumUnit(a, x, b, y, z, n)) return;
   if (a == b) {
     for (sunindextype i = 0; i < n; ++i) z[i] = a * (x[i] + y[i]);
     return;
