@@ -85,41 +85,51 @@ std::optional<int> Jobs(const std::optional<std::string>& v) {
   return n;
 }
 
+/// One option at args[i] (advancing i past its value): nullopt when taken, else the exit code
+/// of a wrong one (after saying why); 0 when args[i] is no option of this command.
+std::optional<int> ParseOption(const std::vector<std::string>& args, bool sweep, std::size_t& i, Args& a) {
+  const std::string& s = args[i];
+  if (s == "-o") {
+    const auto v = Value(args, i);
+    if (!v) return Usage("-o needs a directory");
+    a.out_dir = *v;
+  } else if (s == "--quiet" || s == "-q") {
+    a.quiet = true;
+  } else if (s == "--hdf5") {
+    a.hdf5 = true;
+  } else if (s == "--set") {
+    const auto v = Value(args, i);
+    if (!v) return Usage("--set needs KEY.PATH=VALUE");
+    a.sets.push_back(*v);
+  } else if (s.rfind("--set=", 0) == 0) {
+    a.sets.push_back(s.substr(6));
+  } else if (!sweep && s == "--print-config") {
+    a.print_config = true;
+  } else if (sweep && s == "-j") {
+    const auto n = Jobs(Value(args, i));
+    if (!n) return Usage("-j needs a number of jobs from 1 to 1024");
+    a.jobs = *n;
+  } else if (sweep && s == "--resume") {
+    a.resume = true;
+  } else {
+    return 0;
+  }
+  return std::nullopt;
+}
+
 /// Fills `a`; returns an exit code when the command line is wrong (after saying why).
 std::optional<int> ParseArgs(const std::vector<std::string>& args, bool sweep, Args& a) {
   const std::string what = sweep ? "sweep file" : "config file";
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& s = args[i];
-    if (s == "-o") {
-      const auto v = Value(args, i);
-      if (!v) return Usage("-o needs a directory");
-      a.out_dir = *v;
-    } else if (s == "--quiet" || s == "-q") {
-      a.quiet = true;
-    } else if (s == "--hdf5") {
-      a.hdf5 = true;
-    } else if (s == "--set") {
-      const auto v = Value(args, i);
-      if (!v) return Usage("--set needs KEY.PATH=VALUE");
-      a.sets.push_back(*v);
-    } else if (s.rfind("--set=", 0) == 0) {
-      a.sets.push_back(s.substr(6));
-    } else if (!sweep && s == "--print-config") {
-      a.print_config = true;
-    } else if (sweep && s == "-j") {
-      const auto n = Jobs(Value(args, i));
-      if (!n) return Usage("-j needs a number of jobs from 1 to 1024");
-      a.jobs = *n;
-    } else if (sweep && s == "--resume") {
-      a.resume = true;
-    } else if (!s.empty() && s[0] == '-') {
-      return Usage("unknown option '" + s + "'");
-    } else if (a.file.empty()) {
-      a.file = s;
-    } else {
+    if (const std::optional<int> rc = ParseOption(args, sweep, i, a); !rc) continue;
+    else if (*rc != 0) return rc;
+    if (!s.empty() && s[0] == '-') return Usage("unknown option '" + s + "'");
+    if (!a.file.empty()) {
       std::cerr << "scole-sim: more than one " << what << " ('" << a.file << "', '" << s << "')\n";
       return 1;
     }
+    a.file = s;
   }
   if (a.file.empty()) {
     if (sweep) return Usage("sweep needs a sweep file");
