@@ -9,6 +9,7 @@
 
 #include "scole/dynamics/first_order.hpp"
 #include "scole/dynamics/linearize.hpp"
+#include "scole/integrate/cvode_integrator.hpp"
 #include "scole/model/statics.hpp"
 #include "scole/sim/scenario.hpp"
 #include "test_models.hpp"

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "scole/dynamics/nonlinear_free.hpp"
+#include "scole/integrate/cvode_integrator.hpp"
 #include "test_models.hpp"
 
 namespace scole::dynamics {

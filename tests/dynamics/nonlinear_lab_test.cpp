@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "scole/dynamics/nonlinear_lab.hpp"
+#include "scole/integrate/cvode_integrator.hpp"
 #include "scole/model/modes.hpp"
 #include "scole/sim/scenario.hpp"
 

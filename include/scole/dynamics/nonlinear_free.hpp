@@ -12,7 +12,7 @@
 #include <memory>
 
 #include "scole/dynamics/inertia_integrals.hpp"
-#include "scole/integrate/cvode_integrator.hpp"
+#include "scole/integrate/ode_system.hpp"
 
 namespace scole::dynamics {
 

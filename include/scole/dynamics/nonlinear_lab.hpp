@@ -19,7 +19,7 @@
 
 #include "scole/dynamics/inertia_integrals.hpp"
 #include "scole/dynamics/nonlinear_free.hpp"
-#include "scole/integrate/cvode_integrator.hpp"
+#include "scole/integrate/ode_system.hpp"
 #include "scole/model/statics.hpp"
 
 namespace scole::dynamics {

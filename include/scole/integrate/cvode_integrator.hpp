@@ -1,35 +1,16 @@
 #pragma once
 /// @file cvode_integrator.hpp
-/// SUNDIALS CVODE behind a small interface: an ODE y' = f(t, y) written into preallocated
-/// storage, tolerances and method from a config struct, every CVODE flag turned into a named
-/// result. CVODE's types never appear here.
+/// SUNDIALS CVODE behind a small interface: an ODE y' = f(t, y) (ode_system.hpp) written into
+/// preallocated storage, tolerances and method from a config struct, every CVODE flag turned
+/// into a named result. CVODE's types never appear here.
 #include <functional>
 #include <memory>
 #include <string>
 
 #include "scole/core/types.hpp"
+#include "scole/integrate/ode_system.hpp"
 
 namespace scole::integrate {
-
-/// The system to integrate. Rhs must not allocate (it is called thousands of times per run);
-/// it may return false to report a recoverable failure (CVODE retries with a smaller step).
-class OdeSystem {
- public:
-  virtual ~OdeSystem() = default;
-  virtual int size() const = 0;
-  virtual bool Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> ydot) = 0;
-  /// Optional dense Jacobian df/dy (BDF only). Systems that have one return true from
-  /// HasJacobian(); CVODE then uses it instead of difference quotients.
-  virtual bool HasJacobian() const { return false; }
-  virtual bool Jacobian(double /*t*/, const Eigen::Ref<const Vec>& /*y*/, Eigen::Ref<Mat> /*J*/) { return false; }
-  /// Optional: the system solves BDF's Newton systems (I - gamma J) x = b itself, exploiting
-  /// its structure (a second-order system needs an N x N factorisation, not 2N x 2N). When
-  /// HasNewtonSolver(), CVODE calls NewtonSetup when it would refactor its matrix and
-  /// NewtonSolve for each Newton iteration (b in, x out, in place). Both must not allocate.
-  virtual bool HasNewtonSolver() const { return false; }
-  virtual bool NewtonSetup(double /*t*/, const Eigen::Ref<const Vec>& /*y*/, double /*gamma*/) { return false; }
-  virtual bool NewtonSolve(Eigen::Ref<Vec> /*bx*/) { return false; }
-};
 
 enum class Method { kBdf, kAdams };
 
