@@ -1,6 +1,7 @@
 #include "scole/dynamics/first_order.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <limits>
 #include <numbers>
 #include <vector>
@@ -27,37 +28,65 @@ std::array<double, 12> StiffeningCoefficients(const ReferenceMotion& ref) {
   return c;
 }
 
-FirstOrderFree::FirstOrderFree(const InertiaIntegrals& ii, Stiffening stiffening, double damping_ratio)
-    : I_(ii), stiffening_(stiffening), n_(ii.n) {
-  if (stiffening_ == Stiffening::kConsistent && n_ > 0 && ii.KG_basis[0].rows() != n_)
+namespace {
+
+void CheckStiffeningBasis(const InertiaIntegrals& ii, Stiffening stiffening) {
+  if (stiffening == Stiffening::kConsistent && ii.n > 0 && ii.KG_basis[0].rows() != ii.n)
     throw std::invalid_argument("FirstOrderFree: consistent stiffening needs the integrals' KG_basis");
-  if (damping_ratio > 0 && n_ > 0) {
-    // C = M_A X diag(2 zeta w) X^T M_A over all clamped modes (X^T M_A X = 1).
-    const Mat MA = Mat(I_.M_A);
-    Eigen::GeneralizedSelfAdjointEigenSolver<Mat> es(Mat(I_.K_A), MA);
-    const Mat MX = MA * es.eigenvectors();
-    C_ = MX * (2 * damping_ratio * es.eigenvalues().cwiseMax(0.0).cwiseSqrt()).asDiagonal() * MX.transpose();
-  }
-  const int N = dof();
-  M_ = Mat::Zero(N, N);
-  M_.block<3, 3>(0, 0) = I_.m * Mat3::Identity();
-  M_.block<3, 3>(0, 3) = -math::Cross(I_.S0);
-  M_.block<3, 3>(3, 0) = math::Cross(I_.S0);
-  M_.block<3, 3>(3, 3) = I_.I0;
-  M_.block(0, 6, 3, n_) = I_.Phi_bar;
-  M_.block(3, 6, 3, n_) = I_.Phi_tilde;
-  M_.block(6, 0, n_, 3) = I_.Phi_bar.transpose();
-  M_.block(6, 3, n_, 3) = I_.Phi_tilde.transpose();
-  M_.block(6, 6, n_, n_) = Mat(I_.M_A);
-  tq_.resize(n_);
-  tq2_.resize(n_);
 }
 
-void FirstOrderFree::ConsistentStiffness(const ReferenceMotion& ref, SpMat& K) const {
-  const auto c = StiffeningCoefficients(ref);
-  K = c[0] * I_.KG_basis[0];
-  for (int b = 1; b < 12; ++b)
-    if (c[b] != 0.0) K += c[b] * I_.KG_basis[b];
+// C = M_A X diag(2 zeta w) X^T M_A over all clamped modes (X^T M_A X = 1); empty when undamped.
+Mat AppendageDamping(const InertiaIntegrals& ii, double damping_ratio) {
+  if (!(damping_ratio > 0 && ii.n > 0)) return Mat();
+  const Mat MA = Mat(ii.M_A);
+  Eigen::GeneralizedSelfAdjointEigenSolver<Mat> es(Mat(ii.K_A), MA);
+  const Mat MX = MA * es.eigenvectors();
+  return MX * (2 * damping_ratio * es.eigenvalues().cwiseMax(0.0).cwiseSqrt()).asDiagonal() * MX.transpose();
+}
+
+// The constant mass matrix of Eq. 51c, N = 6 + n.
+Mat FirstOrderMass(const InertiaIntegrals& I) {
+  const int n = I.n, N = 6 + n;
+  Mat M = Mat::Zero(N, N);
+  M.block<3, 3>(0, 0) = I.m * Mat3::Identity();
+  M.block<3, 3>(0, 3) = -math::Cross(I.S0);
+  M.block<3, 3>(3, 0) = math::Cross(I.S0);
+  M.block<3, 3>(3, 3) = I.I0;
+  M.block(0, 6, 3, n) = I.Phi_bar;
+  M.block(3, 6, 3, n) = I.Phi_tilde;
+  M.block(6, 0, n, 3) = I.Phi_bar.transpose();
+  M.block(6, 3, n, 3) = I.Phi_tilde.transpose();
+  M.block(6, 6, n, n) = Mat(I.M_A);
+  return M;
+}
+
+const InertiaIntegrals& NonNull(const std::shared_ptr<const InertiaIntegrals>& ii) {
+  if (!ii) throw std::invalid_argument("FirstOrderFree: no inertia integrals");
+  return *ii;
+}
+
+}  // namespace
+
+FirstOrderFree::FirstOrderFree(std::shared_ptr<const InertiaIntegrals> ii, Stiffening stiffening, Mat damping)
+    : I_(std::move(ii)), stiffening_(stiffening), n_(NonNull(I_).n), M_(FirstOrderMass(*I_)), C_(std::move(damping)) {
+  CheckStiffeningBasis(*I_, stiffening_);
+}
+
+FirstOrderFree::FirstOrderFree(std::shared_ptr<const InertiaIntegrals> ii, Stiffening stiffening, double damping_ratio)
+    : FirstOrderFree(ii, stiffening, AppendageDamping(NonNull(ii), damping_ratio)) {}
+
+FirstOrderFree::FirstOrderFree(InertiaIntegrals ii, Stiffening stiffening, double damping_ratio)
+    : FirstOrderFree(std::make_shared<const InertiaIntegrals>(std::move(ii)), stiffening, damping_ratio) {}
+
+FirstOrderFree FirstOrderFree::WithDampingMatrix(std::shared_ptr<const InertiaIntegrals> ii, Stiffening stiffening,
+                                                 Mat damping) {
+  return FirstOrderFree(std::move(ii), stiffening, std::move(damping));
+}
+
+std::unique_ptr<LinearizedEquations::Data> FirstOrderFree::MakeData() const {
+  auto d = std::make_unique<Data>();
+  d->tq.resize(n_);
+  return d;
 }
 
 // d(I(q)) w for the first-order inertia change: dJ_kl = (a_kl + a_lk) . q,
@@ -69,16 +98,19 @@ static Vec3 InertiaChangeTimes(const InertiaIntegrals& I, const Eigen::Ref<const
   return dJ.trace() * w - dJ * w;
 }
 
-void FirstOrderFree::Residual(const ReferenceMotion& ref, const Eigen::Ref<const Vec>& x,
-                              const Eigen::Ref<const Vec>& xd, const Eigen::Ref<const Vec>& xdd,
-                              Eigen::Ref<Vec> r) const {
+void FirstOrderFree::Residual(LinearizedEquations::Data& data, const ReferenceMotion& ref,
+                              const Eigen::Ref<const Vec>& x, const Eigen::Ref<const Vec>& xd,
+                              const Eigen::Ref<const Vec>& xdd, Eigen::Ref<Vec> r) const {
+  assert(dynamic_cast<Data*>(&data) != nullptr);
+  Vec& tq = static_cast<Data&>(data).tq;
+  const InertiaIntegrals& I = *I_;
   const Vec3 &V0 = ref.V, &w0 = ref.w, &dV0 = ref.dV, &dw0 = ref.dw;
   const Vec3 R1 = x.head<3>(), b = x.segment<3>(3);
   const Vec3 R1d = xd.head<3>(), bd = xd.segment<3>(3);
   const Vec3 R1dd = xdd.head<3>(), bdd = xdd.segment<3>(3);
   const auto q = x.tail(n_), qd = xd.tail(n_), qdd = xdd.tail(n_);
-  const double m = I_.m;
-  const Vec3& S0 = I_.S0;
+  const double m = I.m;
+  const Vec3& S0 = I.S0;
 
   // Perturbed velocities (Eqs. 38b, 42 differentiated in the body frame).
   const Vec3 dV = R1d + w0.cross(R1) + V0.cross(b);
@@ -86,13 +118,13 @@ void FirstOrderFree::Residual(const ReferenceMotion& ref, const Eigen::Ref<const
   const Vec3 dVd = R1dd + dw0.cross(R1) + w0.cross(R1d) + dV0.cross(b) + V0.cross(bd);
   const Vec3 dwd = bdd + dw0.cross(b) + w0.cross(bd);
   Vec3 Pq, Pqd, Pqdd, Tqd, Tqdd;
-  Pq.noalias() = I_.Phi_bar * q;
-  Pqd.noalias() = I_.Phi_bar * qd;
-  Pqdd.noalias() = I_.Phi_bar * qdd;
-  Tqd.noalias() = I_.Phi_tilde * qd;
-  Tqdd.noalias() = I_.Phi_tilde * qdd;
+  Pq.noalias() = I.Phi_bar * q;
+  Pqd.noalias() = I.Phi_bar * qd;
+  Pqdd.noalias() = I.Phi_bar * qdd;
+  Tqd.noalias() = I.Phi_tilde * qd;
+  Tqdd.noalias() = I.Phi_tilde * qdd;
   const Vec3 p0 = m * V0 + w0.cross(S0);
-  const Vec3 h0 = S0.cross(V0) + I_.I0 * w0;
+  const Vec3 h0 = S0.cross(V0) + I.I0 * w0;
 
   // Translation: d/dt dp + w0 x dp + dw x p0, dp = m dV + dw x S0 + w0 x Phi q + Phi q'.
   const Vec3 dp = m * dV + dw.cross(S0) + w0.cross(Pq) + Pqd;
@@ -101,9 +133,9 @@ void FirstOrderFree::Residual(const ReferenceMotion& ref, const Eigen::Ref<const
 
   // Rotation: d/dt dh + w0 x dh + dw x h0 + V0 x dp + dV x p0,
   // dh = Phi q x V0 + S0 x dV + I1(q) w0 + I0 dw + Phi_tilde q'.
-  const Vec3 dh = Pq.cross(V0) + S0.cross(dV) + InertiaChangeTimes(I_, q, w0) + I_.I0 * dw + Tqd;
-  const Vec3 dhd = Pqd.cross(V0) + Pq.cross(dV0) + S0.cross(dVd) + InertiaChangeTimes(I_, qd, w0) +
-                   InertiaChangeTimes(I_, q, dw0) + I_.I0 * dwd + Tqdd;
+  const Vec3 dh = Pq.cross(V0) + S0.cross(dV) + InertiaChangeTimes(I, q, w0) + I.I0 * dw + Tqd;
+  const Vec3 dhd = Pqd.cross(V0) + Pq.cross(dV0) + S0.cross(dVd) + InertiaChangeTimes(I, qd, w0) +
+                   InertiaChangeTimes(I, q, dw0) + I.I0 * dwd + Tqdd;
   r.segment<3>(3) = dhd + w0.cross(dh) + dw.cross(h0) + V0.cross(dp) + dV.cross(p0);
 
   // Elastic: d/dt dpi - d(dT/dq) + K_A q, with
@@ -111,62 +143,64 @@ void FirstOrderFree::Residual(const ReferenceMotion& ref, const Eigen::Ref<const
   //   d(dT/dq) = Phi^T (dV x w0 + V0 x dw) + sum_kl dD_kl a_kl + sum_kl D_kl(w0) M_kl q
   //              + sum_i w0_i W_i q'
   auto rq = r.tail(n_);
-  rq.noalias() = I_.Phi_bar.transpose() * (dVd - dV.cross(w0) - V0.cross(dw));
-  rq.noalias() += I_.Phi_tilde.transpose() * dwd;
-  rq.noalias() += I_.M_A * qdd;
-  rq.noalias() += I_.K_A * q;
+  rq.noalias() = I.Phi_bar.transpose() * (dVd - dV.cross(w0) - V0.cross(dw));
+  rq.noalias() += I.Phi_tilde.transpose() * dwd;
+  rq.noalias() += I.M_A * qdd;
+  rq.noalias() += I.K_A * q;
   if (C_.size()) rq.noalias() += C_ * qd;
   for (int i = 0; i < 3; ++i) {
-    tq_.noalias() = I_.W[i] * q;
-    rq -= dw0[i] * tq_;
-    tq_.noalias() = I_.W[i] * qd;
-    rq -= (2 * w0[i]) * tq_;  // L_t(w0) q' from dpi, and - sum w0_i W_i q' from dT/dq
+    tq.noalias() = I.W[i] * q;
+    rq -= dw0[i] * tq;
+    tq.noalias() = I.W[i] * qd;
+    rq -= (2 * w0[i]) * tq;  // L_t(w0) q' from dpi, and - sum w0_i W_i q' from dT/dq
   }
   const double w2 = w0.squaredNorm(), wdw = w0.dot(dw);
   for (int k = 0; k < 3; ++k)
     for (int l = 0; l < 3; ++l) {
       const double D = (k == l ? w2 : 0.0) - w0[k] * w0[l];
       const double dD = (k == l ? 2 * wdw : 0.0) - w0[k] * dw[l] - dw[k] * w0[l];
-      if (dD != 0.0) rq -= dD * I_.a_kl[3 * k + l];
+      if (dD != 0.0) rq -= dD * I.a_kl[3 * k + l];
       if (D != 0.0) {
-        tq_.noalias() = I_.M_kl[3 * k + l] * q;
-        rq -= D * tq_;
+        tq.noalias() = I.M_kl[3 * k + l] * q;
+        rq -= D * tq;
       }
     }
   if (stiffening_ == Stiffening::kConsistent && n_ > 0) {
     const auto c = StiffeningCoefficients(ref);
     for (int bi = 0; bi < 12; ++bi)
       if (c[bi] != 0.0) {
-        tq_.noalias() = I_.KG_basis[bi] * q;
-        rq += c[bi] * tq_;
+        tq.noalias() = I.KG_basis[bi] * q;
+        rq += c[bi] * tq;
       }
   }
 }
 
 std::array<Vec, 3> FirstOrderFree::DisturbanceParts(const ReferenceMotion& ref) const {
+  const InertiaIntegrals& I = *I_;
   std::array<Vec, 3> parts;
   const Vec3 aO = ref.dV + ref.w.cross(ref.V);
-  parts[0] = -(I_.Phi_bar.transpose() * aO);
-  parts[1] = -(I_.Phi_tilde.transpose() * ref.dw);
+  parts[0] = -(I.Phi_bar.transpose() * aO);
+  parts[1] = -(I.Phi_tilde.transpose() * ref.dw);
   parts[2] = Vec::Zero(n_);
   const double w2 = ref.w.squaredNorm();
   for (int k = 0; k < 3; ++k)
     for (int l = 0; l < 3; ++l) {
       const double D = (k == l ? w2 : 0.0) - ref.w[k] * ref.w[l];
-      if (D != 0.0) parts[2] += D * I_.a_kl[3 * k + l];
+      if (D != 0.0) parts[2] += D * I.a_kl[3 * k + l];
     }
   return parts;
 }
 
 void FirstOrderFree::Disturbance(const ReferenceMotion& ref, Eigen::Ref<Vec> Q0) const {
+  const InertiaIntegrals& I = *I_;
   const Vec3 aO = ref.dV + ref.w.cross(ref.V);
-  Q0.noalias() = I_.Phi_bar.transpose() * (-aO);  // -(A b) would evaluate A b into a heap temporary
-  Q0.noalias() -= I_.Phi_tilde.transpose() * ref.dw;
+  Q0.noalias() = I.Phi_bar.transpose() * (-aO);  // -(A b) would evaluate A b into a heap temporary
+  Q0.noalias() -= I.Phi_tilde.transpose() * ref.dw;
   const double w2 = ref.w.squaredNorm();
   for (int k = 0; k < 3; ++k)
     for (int l = 0; l < 3; ++l) {
       const double D = (k == l ? w2 : 0.0) - ref.w[k] * ref.w[l];
-      if (D != 0.0) Q0 += D * I_.a_kl[3 * k + l];
+      if (D != 0.0) Q0 += D * I.a_kl[3 * k + l];
     }
 }
 
@@ -182,16 +216,17 @@ FirstOrderFree::Matrices FirstOrderFree::Assemble(const ReferenceMotion& ref) co
   Mat G(N, N), K(N, N), Kdot(N, N);
   const Vec zero = Vec::Zero(N);
   Vec e = Vec::Zero(N), r(N);
+  const std::unique_ptr<LinearizedEquations::Data> data = MakeData();
   ReferenceMotion steady = ref;  // the w-dot-free part, to split K
   steady.dw.setZero();
   steady.dV.setZero();
   for (int j = 0; j < N; ++j) {
     e[j] = 1;
-    Residual(ref, zero, e, zero, r);
+    Residual(*data, ref, zero, e, zero, r);
     G.col(j) = r;
-    Residual(steady, e, zero, zero, r);
+    Residual(*data, steady, e, zero, zero, r);
     K.col(j) = r;
-    Residual(ref, e, zero, zero, r);
+    Residual(*data, ref, e, zero, zero, r);
     Kdot.col(j) = r - K.col(j);
     e[j] = 0;
   }
@@ -208,8 +243,8 @@ FirstOrderFree::Matrices FirstOrderFree::Assemble(const ReferenceMotion& ref) co
 namespace scole::dynamics {
 
 QuasiModal::QuasiModal(const InertiaIntegrals& ii, Stiffening stiffening, int modes, double damping_ratio) {
-  const FirstOrderFree full(ii, stiffening, damping_ratio);
-  const int N = full.dof();
+  CheckStiffeningBasis(ii, stiffening);
+  const int N = 6 + ii.n;
   nm_ = std::min(modes, N);
   // Pre-maneuver modes (Eq. 64): K_0 = diag(0, 0, K_A), M of Eq. 51c. Six rigid-body modes
   // (lambda = 0): x = [L_r^-T; 0], M_rr = L_r L_r^T. The flexible ones with the rigid
@@ -217,7 +252,7 @@ QuasiModal::QuasiModal(const InertiaIntegrals& ii, Stiffening stiffening, int mo
   // x_r = -M_rr^-1 M_rq q): K_A q = lambda (M_A - M_qr M_rr^-1 M_rq) q, K_A positive definite
   // (the appendage clamped to the body), so a shift-invert Lanczos at zero finds them without
   // the near-singular shift a free-free solve needs.
-  const Mat& M = full.M();
+  const Mat M = FirstOrderMass(ii);
   const Eigen::LLT<Mat> Lr(M.topLeftCorner(6, 6));
   const Mat Lr_inv_T = Lr.matrixU().solve(Mat::Identity(6, 6));  // L_r^-T
   const int nf = std::max(0, nm_ - 6);
@@ -232,51 +267,64 @@ QuasiModal::QuasiModal(const InertiaIntegrals& ii, Stiffening stiffening, int mo
     lambda_.tail(nf) = r.eigenvalues;
   }
   I_ = Mat::Identity(nm_, nm_);
-  projected_ = Project(ii, X_.bottomRows(ii.n));
-  op_ = std::make_unique<FirstOrderFree>(projected_, stiffening);
-  if (full.damping().size())
-    op_->SetDamping(X_.bottomRows(ii.n).transpose() * full.damping() * X_.bottomRows(ii.n));
-  xp_.resize(6 + nm_);
-  xpd_.resize(6 + nm_);
-  xpdd_.resize(6 + nm_);
-  rp_.resize(6 + nm_);
+  const Mat C = AppendageDamping(ii, damping_ratio);
+  const auto Xq = X_.bottomRows(ii.n);
+  op_ = std::make_unique<const FirstOrderFree>(FirstOrderFree::WithDampingMatrix(
+      std::make_shared<const InertiaIntegrals>(Project(ii, Xq)), stiffening,
+      C.size() ? Mat(Xq.transpose() * C * Xq) : Mat()));
 }
 
-void QuasiModal::Residual(const ReferenceMotion& ref, const Eigen::Ref<const Vec>& u, const Eigen::Ref<const Vec>& ud,
-                          const Eigen::Ref<const Vec>& udd, Eigen::Ref<Vec> r) const {
+std::unique_ptr<LinearizedEquations::Data> QuasiModal::MakeData() const {
+  auto d = std::make_unique<Data>();
+  for (Vec* v : {&d->xp, &d->xpd, &d->xpdd, &d->rp}) v->resize(6 + nm_);
+  d->op.tq.resize(op_->n());
+  return d;
+}
+
+void QuasiModal::Residual(LinearizedEquations::Data& data, const ReferenceMotion& ref, const Eigen::Ref<const Vec>& u,
+                          const Eigen::Ref<const Vec>& ud, const Eigen::Ref<const Vec>& udd, Eigen::Ref<Vec> r) const {
+  assert(dynamic_cast<Data*>(&data) != nullptr);
+  Data& d = static_cast<Data&>(data);
   // x_p = [X_R u, X_beta u, u]; r_u = X_R^T r_R + X_beta^T r_beta + r_eta.
-  xp_.head<6>().noalias() = X_.topRows(6) * u;
-  xp_.tail(nm_) = u;
-  xpd_.head<6>().noalias() = X_.topRows(6) * ud;
-  xpd_.tail(nm_) = ud;
-  xpdd_.head<6>().noalias() = X_.topRows(6) * udd;
-  xpdd_.tail(nm_) = udd;
-  op_->Residual(ref, xp_, xpd_, xpdd_, rp_);
-  r = rp_.tail(nm_);
-  r.noalias() += X_.topRows(6).transpose() * rp_.head<6>();
+  d.xp.head<6>().noalias() = X_.topRows(6) * u;
+  d.xp.tail(nm_) = u;
+  d.xpd.head<6>().noalias() = X_.topRows(6) * ud;
+  d.xpd.tail(nm_) = ud;
+  d.xpdd.head<6>().noalias() = X_.topRows(6) * udd;
+  d.xpdd.tail(nm_) = udd;
+  op_->Residual(d.op, ref, d.xp, d.xpd, d.xpdd, d.rp);
+  r = d.rp.tail(nm_);
+  r.noalias() += X_.topRows(6).transpose() * d.rp.head<6>();
 }
 
 void QuasiModal::Forcing(const ReferenceMotion& ref, Eigen::Ref<Vec> f) const {
   op_->Disturbance(ref, f);  // X_q^T Q_0 (the rigid rows of F* are zero)
 }
 
-PrescribedBase::PrescribedBase(const FirstOrderFree& full) : full_(full) {
-  MA_ = full.M().bottomRightCorner(full.n(), full.n());
-  x_ = Vec::Zero(full.dof());
-  xd_ = Vec::Zero(full.dof());
-  xdd_ = Vec::Zero(full.dof());
-  r_.resize(full.dof());
+PrescribedBase::PrescribedBase(FirstOrderFree full)
+    : full_(std::move(full)), MA_(full_.M().bottomRightCorner(full_.n(), full_.n())) {}
+
+std::unique_ptr<LinearizedEquations::Data> PrescribedBase::MakeData() const {
+  auto d = std::make_unique<Data>();
+  d->x = Vec::Zero(full_.dof());
+  d->xd = Vec::Zero(full_.dof());
+  d->xdd = Vec::Zero(full_.dof());
+  d->r.resize(full_.dof());
+  d->full = full_.MakeData();
+  return d;
 }
 
-void PrescribedBase::Residual(const ReferenceMotion& ref, const Eigen::Ref<const Vec>& q,
-                              const Eigen::Ref<const Vec>& qd, const Eigen::Ref<const Vec>& qdd,
-                              Eigen::Ref<Vec> r) const {
+void PrescribedBase::Residual(LinearizedEquations::Data& data, const ReferenceMotion& ref,
+                              const Eigen::Ref<const Vec>& q, const Eigen::Ref<const Vec>& qd,
+                              const Eigen::Ref<const Vec>& qdd, Eigen::Ref<Vec> r) const {
+  assert(dynamic_cast<Data*>(&data) != nullptr);
+  Data& d = static_cast<Data&>(data);
   const int n = full_.n();
-  x_.tail(n) = q;
-  xd_.tail(n) = qd;
-  xdd_.tail(n) = qdd;
-  full_.Residual(ref, x_, xd_, xdd_, r_);
-  r = r_.tail(n);
+  d.x.tail(n) = q;  // the rigid coordinates stay zero
+  d.xd.tail(n) = qd;
+  d.xdd.tail(n) = qdd;
+  full_.Residual(*d.full, ref, d.x, d.xd, d.xdd, d.r);
+  r = d.r.tail(n);
 }
 
 SingleAxisLinear::SingleAxisLinear(const LinearizedEquations& eq, const Vec3& axis, const Vec3& v)
@@ -292,15 +340,16 @@ SingleAxisLinear::SingleAxisLinear(const LinearizedEquations& eq, const Vec3& ax
   // Columns of G and K at one (a, b): residuals of unit velocities and displacements.
   auto matrices = [&](double a, double b, Mat& G, Mat& K, Vec& f) {
     const ReferenceMotion r = motion(a, b);
+    const std::unique_ptr<LinearizedEquations::Data> data = eq.MakeData();
     const Vec zero = Vec::Zero(n_);
     Vec e = Vec::Zero(n_), res(n_);
     G.resize(n_, n_);
     K.resize(n_, n_);
     for (int j = 0; j < n_; ++j) {
       e[j] = 1;
-      eq.Residual(r, zero, e, zero, res);
+      eq.Residual(*data, r, zero, e, zero, res);
       G.col(j) = res;
-      eq.Residual(r, e, zero, zero, res);
+      eq.Residual(*data, r, e, zero, zero, res);
       K.col(j) = res;
       e[j] = 0;
     }
@@ -342,9 +391,11 @@ SingleAxisLinear::SingleAxisLinear(const LinearizedEquations& eq, const Vec3& ax
     for (int i = 0; i < 5; ++i) sparse_[i] = mats[i]->sparseView();
 }
 
-void SingleAxisLinear::Residual(const ReferenceMotion& ref, const Eigen::Ref<const Vec>& x,
-                                const Eigen::Ref<const Vec>& xd, const Eigen::Ref<const Vec>& xdd,
-                                Eigen::Ref<Vec> r) const {
+std::unique_ptr<LinearizedEquations::Data> SingleAxisLinear::MakeData() const { return std::make_unique<Data>(); }
+
+void SingleAxisLinear::Residual(LinearizedEquations::Data&, const ReferenceMotion& ref,
+                                const Eigen::Ref<const Vec>& x, const Eigen::Ref<const Vec>& xd,
+                                const Eigen::Ref<const Vec>& xdd, Eigen::Ref<Vec> r) const {
   Restoring(ref, x, xd, r);
   r.noalias() += M_ * xdd;
 }
@@ -392,7 +443,7 @@ void SingleAxisLinear::Forcing(const ReferenceMotion& ref, Eigen::Ref<Vec> f) co
 
 FirstOrderOde::FirstOrderOde(const LinearizedEquations& eq, ReferenceFn reference, bool include_disturbance,
                              ForceFn forces)
-    : eq_(eq), reference_(std::move(reference)), disturbance_(include_disturbance),
+    : eq_(eq), data_(eq.MakeData()), reference_(std::move(reference)), disturbance_(include_disturbance),
       forces_(std::move(forces)), Mllt_(eq.M()), lu_(eq.dof()) {
   zero_ = Vec::Zero(eq.dof());
   r_.resize(eq.dof());
@@ -451,7 +502,7 @@ bool FirstOrderOde::Rhs(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec
   if (single_axis_)
     single_axis_->Restoring(ref, y.head(N), y.tail(N), r_);
   else
-    eq_.Residual(ref, y.head(N), y.tail(N), zero_, r_);
+    eq_.Residual(*data_, ref, y.head(N), y.tail(N), zero_, r_);
   f_.setZero();
   if (disturbance_) eq_.Forcing(ref, f_);
   if (forces_) forces_(t, ref, y, f_);

@@ -86,15 +86,12 @@ void Job::RunFirstOrder() {
   const std::string settings = std::string(stiff == dynamics::Stiffening::kConsistent ? "consistent" : "conventional") +
                                " damping " + KeyOf(c.damping_ratio);
   const int n_modes = c.modes > 0 ? c.modes : 20;
-  // Full order (Eq. 50) holds a reference to the integrals: its entry keeps them alive.
-  struct FullOrder {
-    std::shared_ptr<const BuiltModel> keep;
-    dynamics::FirstOrderFree op;
-  };
-  const auto full_entry = Cached<FullOrder>("first order " + settings, [&] {
-    return std::shared_ptr<const FullOrder>(new FullOrder{built, dynamics::FirstOrderFree(ii, stiff, c.damping_ratio)});
+  // Full order (Eq. 50) shares the model's integrals (the aliasing pointer keeps `built` alive).
+  const auto full_entry = Cached<dynamics::FirstOrderFree>("first order " + settings, [&] {
+    return std::make_shared<const dynamics::FirstOrderFree>(std::shared_ptr<const dynamics::InertiaIntegrals>(built, &ii),
+                                                            stiff, c.damping_ratio);
   });
-  const dynamics::FirstOrderFree* full = &full_entry->op;
+  const dynamics::FirstOrderFree* full = full_entry.get();
   const bool use_quasi = c.equations == SimulationConfig::Equations::kQuasiModal;
   const std::string quasi_key = "quasi-modal " + std::to_string(n_modes) + " " + settings;
   std::shared_ptr<const dynamics::QuasiModal> quasi;

@@ -143,7 +143,7 @@ SimulationJobResult Job::Summarise() {
         << " [" << energy_unit << "]\n";
   if (!c.export_times.empty() && s.environment.type == EnvironmentType::kSpace) {
     // Eq. 50 at each export time, full order: x = [R_1 | beta | q] (body frame, units of the model).
-    const dynamics::FirstOrderFree full(ii, stiff);
+    const dynamics::FirstOrderFree full(std::shared_ptr<const dynamics::InertiaIntegrals>(built, &ii), stiff);
     for (double t : c.export_times) {
       dynamics::ReferenceMotion r;
       ref.Motion(t, r);

@@ -7,10 +7,13 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <thread>
+#include <vector>
 
 #include "scole/dynamics/first_order.hpp"
 #include "scole/dynamics/nonlinear_free.hpp"
 #include "scole/fe/modal.hpp"
+#include "scole/integrate/cvode_integrator.hpp"
 #include "scole/math/skew.hpp"
 #include "test_models.hpp"
 
@@ -283,8 +286,8 @@ TEST(SingleAxisLinear, EqualsTheOperatorForAnyRollRateAndAcceleration) {
     const int n = qm.dof();
     const Vec x = Vec::LinSpaced(n, -1, 1), xd = Vec::LinSpaced(n, 0.5, -0.3), xdd = Vec::LinSpaced(n, 0.1, 0.2);
     Vec r1(n), r2(n), f1(n), f2(n);
-    qm.Residual(r, x, xd, xdd, r1);
-    sa.Residual(r, x, xd, xdd, r2);
+    qm.Residual(*qm.MakeData(), r, x, xd, xdd, r1);
+    sa.Residual(*sa.MakeData(), r, x, xd, xdd, r2);
     qm.Forcing(r, f1);
     sa.Forcing(r, f2);
     // Round-off of the polarisation (differences of O(|K|) numbers).
@@ -330,8 +333,8 @@ TEST(SingleAxisLinear, FullOrderSparseFormAndNewtonSolverAgreeWithTheDenseOnes) 
   const int n = sa.dof();
   const Vec x = Vec::LinSpaced(n, -1, 1), xd = Vec::LinSpaced(n, 0.5, -0.3), xdd = Vec::LinSpaced(n, 0.1, 0.2);
   Vec r1(n), r2(n);
-  full.Residual(r, x, xd, xdd, r1);
-  sa.Residual(r, x, xd, xdd, r2);
+  full.Residual(*full.MakeData(), r, x, xd, xdd, r1);
+  sa.Residual(*sa.MakeData(), r, x, xd, xdd, r2);
   EXPECT_LT((r1 - r2).norm(), 1e-10 * r1.norm());  // round-off of the polarisation
 
   auto spin = [&](double t, ReferenceMotion& m) {  // smooth spin-up to 0.8 rad/s in 2 s
@@ -379,6 +382,90 @@ TEST(FirstOrder, ModalDampingActsOnTheClampedModes) {
     EXPECT_NEAR(D(k, k), 2 * zeta * w, 1e-9 * G.norm()) << "mode " << k;
   }
   EXPECT_LT((D - Mat(D.diagonal().asDiagonal())).norm(), 1e-9 * G.norm());
+}
+
+}  // namespace
+}  // namespace scole::dynamics
+
+namespace scole::dynamics {
+namespace {
+
+// Model and data (first_order.hpp): a model holds what it evaluates by value or shared, so it
+// outlives the caller's integrals, moves safely, and serves several threads at once, each
+// with its own Data; results are bit-identical to one thread's.
+
+Vec SomeResidual(const LinearizedEquations& eq, const ReferenceMotion& r) {
+  const int n = eq.dof();
+  const Vec x = Vec::LinSpaced(n, -1, 1), xd = Vec::LinSpaced(n, 0.5, -0.3), xdd = Vec::LinSpaced(n, 0.1, 0.2);
+  Vec res(n);
+  eq.Residual(*eq.MakeData(), r, x, xd, xdd, res);
+  return res;
+}
+
+ReferenceMotion SomeMotion() {
+  ReferenceMotion r;
+  r.w = Vec3(0.4, -0.9, 0.3);
+  r.dw = Vec3(-0.2, 0.5, 0.8);
+  r.V = Vec3(0.1, 0.2, -0.3);
+  r.dV = Vec3(0.05, -0.1, 0.02);
+  return r;
+}
+
+TEST(FirstOrderModels, OutliveTheCallersIntegralsAndMoveSafely) {
+  const model::Spacecraft sc = model::Spacecraft::Build(testing::FlexibleArms(3), {false, 0.0});
+  auto ii = std::make_shared<const InertiaIntegrals>(ComputeInertiaIntegrals(sc));
+  const ReferenceMotion r = SomeMotion();
+  FirstOrderFree full(ii, Stiffening::kConsistent, 0.01);
+  const Vec r_full = SomeResidual(full, r);
+  EXPECT_EQ(&full.integrals(), ii.get()) << "shared, not copied";
+  ii.reset();  // the operator keeps its integrals alive
+  EXPECT_EQ(SomeResidual(full, r), r_full);
+  const FirstOrderFree moved_full = std::move(full);
+  EXPECT_EQ(SomeResidual(moved_full, r), r_full);
+  // The prescribed base keeps a copy of the operator: its residual is the elastic rows of the
+  // full one with the rigid coordinates zero.
+  const PrescribedBase base(moved_full);
+  const int n = base.dof(), N = moved_full.dof();
+  Vec x = Vec::Zero(N), xd = Vec::Zero(N), xdd = Vec::Zero(N), rx(N);
+  x.tail(n) = Vec::LinSpaced(n, -1, 1);
+  xd.tail(n) = Vec::LinSpaced(n, 0.5, -0.3);
+  xdd.tail(n) = Vec::LinSpaced(n, 0.1, 0.2);
+  moved_full.Residual(*moved_full.MakeData(), r, x, xd, xdd, rx);
+  EXPECT_EQ(SomeResidual(base, r), rx.tail(n));
+
+  QuasiModal qm(moved_full.integrals(), Stiffening::kConsistent, 14, 0.01);
+  const Vec r_qm = SomeResidual(qm, r);
+  const QuasiModal moved_qm = std::move(qm);  // its operator and projected integrals move along
+  EXPECT_EQ(SomeResidual(moved_qm, r), r_qm);
+  std::vector<QuasiModal> many;
+  for (int k = 0; k < 4; ++k) many.emplace_back(moved_full.integrals(), Stiffening::kConsistent, 14, 0.01);
+  for (const QuasiModal& m : many) EXPECT_EQ(SomeResidual(m, r), r_qm);  // after reallocations
+}
+
+TEST(FirstOrderModels, OneModelServesManyThreadsBitIdentically) {
+  const model::Spacecraft sc = model::Spacecraft::Build(testing::FlexibleArms(3), {false, 0.0});
+  const InertiaIntegrals ii = ComputeInertiaIntegrals(sc);
+  const QuasiModal qm(ii, Stiffening::kConsistent, 14);
+  const Cycloid maneuver;
+  const SingleAxisLinear sa(qm, maneuver.e, Vec3::Zero());
+  integrate::CvodeOptions co;
+  co.rtol = 1e-10;
+  co.atol = 1e-13;
+  auto run = [&](const LinearizedEquations& eq) {
+    FirstOrderOde ode(eq, [&](double t, ReferenceMotion& m) { maneuver(t, m); }, true);
+    Vec out;
+    integrate::CvodeIntegrator(ode, co).Integrate(0, Vec::Zero(ode.size()), {1.0, 2.5},
+                                                  [&](double, const Vec& y) { out = y; });
+    return out;
+  };
+  const Vec alone_qm = run(qm), alone_sa = run(sa);
+  ASSERT_GT(alone_qm.norm(), 0);
+  std::vector<Vec> got(8);
+  std::vector<std::thread> threads;
+  for (int k = 0; k < 8; ++k)
+    threads.emplace_back([&, k] { got[k] = run(k % 2 ? static_cast<const LinearizedEquations&>(sa) : qm); });
+  for (auto& t : threads) t.join();
+  for (int k = 0; k < 8; ++k) EXPECT_EQ(got[k], k % 2 ? alone_sa : alone_qm) << "thread " << k;
 }
 
 }  // namespace

@@ -77,6 +77,23 @@ TEST(NoAllocation, RightHandSides) {
   before = g_allocations.load();
   for (int i = 0; i < 10; ++i) qode.Rhs(0.1 * i, u, ud);
   EXPECT_EQ(g_allocations.load() - before, 0) << "allocations in the quasi-modal right-hand side";
+  // The prescribed base motion: its Data holds the full operator's (first_order.hpp).
+  const PrescribedBase pb(fo);
+  FirstOrderOde pode(pb, ref, true);
+  Vec p = Vec::Constant(pode.size(), 1e-3), pd(pode.size());
+  pode.Rhs(0, p, pd);
+  before = g_allocations.load();
+  for (int i = 0; i < 10; ++i) pode.Rhs(0.1 * i, p, pd);
+  EXPECT_EQ(g_allocations.load() - before, 0) << "allocations in the prescribed-base right-hand side";
+  // A model's Residual on a Data made once (what the right-hand sides above call).
+  const std::unique_ptr<LinearizedEquations::Data> qdata = qm.MakeData();
+  Vec res(qm.dof());
+  ReferenceMotion rm;
+  ref(0.3, rm);
+  qm.Residual(*qdata, rm, u.head(qm.dof()), u.tail(qm.dof()), u.head(qm.dof()), res);
+  before = g_allocations.load();
+  for (int i = 0; i < 10; ++i) qm.Residual(*qdata, rm, u.head(qm.dof()), u.tail(qm.dof()), u.head(qm.dof()), res);
+  EXPECT_EQ(g_allocations.load() - before, 0) << "allocations in the quasi-modal residual";
   SingleAxisLinear sa(qm, Vec3::UnitX(), Vec3(0, 0.1, 0));
   FirstOrderOde sode(sa, [](double t, ReferenceMotion& r) {
     r.w = Vec3(t, 0, 0);
