@@ -1,8 +1,9 @@
 // Running a sweep's cases on a pool of threads, and its table (docs/results.md, sweep.csv).
 //
 // Cases run in-process, one scenario at a time per thread: the jobs share nothing mutable
-// (each builds its own model, CVODE context and outputs), so threads are safe and a case
-// costs only its job. Pictures are the exception (PLplot and the OSMesa renderer are not
+// (what they build from the model is immutable and comes from one build cache for the
+// process, sim/build_cache.hpp; each has its own workspaces, CVODE context and outputs), so
+// threads are safe and a case costs only its job. Pictures are the exception (PLplot and the OSMesa renderer are not
 // thread-safe): a sweep whose base or cases have an `output` section runs its cases one at a
 // time (docs/config.md, "Sweeps").
 #include "scole/sweep/sweep_runner.hpp"
@@ -175,8 +176,9 @@ std::vector<CaseResult> RunSweepCases(const SweepSpec& spec, const SweepOptions&
   std::exception_ptr bug;  // the first unexpected exception of a worker, rethrown after the join
   std::atomic<bool> failed{false};
   std::atomic<int> finished{0};  // workers that have returned
+  sim::BuildCache own_cache;  // one for the process: cases that share a model build it once
+  sim::BuildCache& cache = options.cache ? *options.cache : own_cache;
   auto work = [&] {
-    sim::BuildCache cache;  // this worker's: cases that share a model build it once
     for (int i = next_case(); i >= 0; i = next_case()) {
       if ((options.stop && options.stop->load() != 0) || failed) break;
       CaseResult r;

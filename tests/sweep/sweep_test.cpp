@@ -1,14 +1,18 @@
 // The sweep module: expanding a sweep file into cases (grid order, seeded draws, explicit
-// cases, errors with file:line:column), the table and the results' wire format between ranks.
+// cases, errors with file:line:column), the table and the results' wire format between ranks,
+// one build cache for all the threads of a process.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
 
 #include "scole/core/error.hpp"
 #include "scole/io/config_override.hpp"
+#include "scole/sim/build_cache.hpp"
 #include "scole/sweep/sweep_runner.hpp"
 #include "scole/sweep/sweep_spec.hpp"
 
@@ -198,6 +202,47 @@ TEST(sweep_Results, ReportKeysNoSuccessfulCaseHasAreMissing) {
   failed.values = {"", "", ""};
   EXPECT_EQ(MissingReportKeys(s, {ok, failed}), (std::vector<std::string>{"enrgy.final", "maneuver.final_time"}));
   EXPECT_TRUE(MissingReportKeys(s, {failed}).empty());  // nothing to judge by
+}
+
+// The table without its timing column (the last).
+std::string WithoutTimings(const std::string& table) {
+  std::string out, line;
+  std::istringstream in(table);
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+TEST(sweep_Cache, TwoThreadsBuildTheModelOnceAndTabulateAsOne) {
+  // The bundled sweep (nine cases on one model, maneuver axis and equations; one input error),
+  // coarser output: with -j 2 the process's one cache builds the model and each operator once,
+  // as -j 1 does (a cache per thread built them twice), and the table is the -j 1 one.
+  SweepSpec spec = LoadSweep(std::string(SCOLE_SOURCE_DIR) + "/data/sweeps/roll30-mmax-actuation.yaml");
+  spec.base_overrides.push_back(io::ParseSetArgument("simulation.output_step=0.05"));
+  const fs::path dir = fs::temp_directory_path() / ("scole-sweep-cache-test-" + std::to_string(::getpid()));
+  std::map<int, std::map<std::string, long>> builds;
+  std::map<int, std::string> tables;
+  for (int jobs : {1, 2}) {
+    sim::BuildCache cache;
+    SweepOptions o;
+    o.out_dir = (dir / ("j" + std::to_string(jobs))).string();
+    o.jobs = jobs;
+    o.cache = &cache;
+    const std::vector<CaseResult> results = RunSweepCases(spec, o);
+    ASSERT_EQ(results.size(), spec.cases.size());
+    tables[jobs] = WithoutTimings(SweepTable(spec, results));
+    builds[jobs] = cache.builds();
+    EXPECT_GT(cache.hits(), 0);
+  }
+  fs::remove_all(dir);
+  EXPECT_EQ(tables[1], tables[2]);
+  EXPECT_EQ(builds[1], builds[2]);
+  long models = 0;
+  for (const auto& [type, count] : builds[2]) {
+    EXPECT_EQ(count, 1) << type << " built more than once";
+    if (type.find("BuiltModel") != std::string::npos) models += count;
+  }
+  EXPECT_EQ(models, 1) << "the spacecraft and its inertia integrals (sim/job.hpp)";
+  EXPECT_GE(builds[2].size(), 4u) << "the model file, the model, the quasi-modal operator, its single-axis matrices";
 }
 
 }  // namespace

@@ -35,7 +35,7 @@ struct RunRequest {
   ProgressFn progress;                        ///< may be empty
   /// Non-zero (a signal number): stop at the next output time, write nothing. May be null.
   const std::atomic<int>* stop = nullptr;
-  /// The worker's BuildCache (sweeps: one per thread or rank), or null.
+  /// The process's BuildCache (sweeps: one per process, shared by its threads), or null.
   BuildCache* cache = nullptr;
 };
 

@@ -27,7 +27,7 @@ struct SimulationJobResult {
 using ProgressFn = std::function<void(double t, double t_end)>;
 
 /// Throws InputError or NumericalError (the CVODE flag and the last good time). With a cache
-/// (build_cache.hpp), what is built from the model is shared with the worker's other runs.
+/// (build_cache.hpp), what is built from the model is shared with the process's other runs.
 SimulationJobResult RunSimulationJob(const Scenario& scenario, const ProgressFn& progress = {},
                                      BuildCache* cache = nullptr);
 

@@ -46,6 +46,9 @@ struct SweepOptions {
   const std::atomic<int>* stop = nullptr;  ///< non-zero: finish no further case
   /// Called (under a lock) after each case of this process: cases done, cases of this process.
   std::function<void(int done, int total)> on_case_done;
+  /// What the cases build from their models, shared by all of this process's workers. Null:
+  /// the sweep makes one of its own for the process (sim/build_cache.hpp).
+  sim::BuildCache* cache = nullptr;
 };
 
 /// The rank of each case (by position in the sweep): round-robin over a fixed shuffle, so
