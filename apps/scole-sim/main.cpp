@@ -14,7 +14,6 @@
 #include "scole/core/error.hpp"
 #include "scole/io/hdf5_results.hpp"
 #include "scole/io/json.hpp"
-#include "scole/sim/build_cache.hpp"
 #include "scole/sim/run_case.hpp"
 #include "scole/sim/scenario.hpp"
 #include "scole/sweep/communicator.hpp"
@@ -216,9 +215,7 @@ int RunSweep(const std::vector<std::string>& args, int* argc, char*** argv) {
   if (world->Min(error.empty()) == 0) return 1;  // all ranks stop together, none waits for another
   const std::atomic<int>& stop = scole::cli::InstallStopHandlers();
   scole::cli::ProgressBar bar(world->size() > 1 ? "sweep (rank 0)" : "sweep", root && !a.quiet);
-  scole::sim::BuildCache cache;  // this process's, shared by its worker threads
   scole::sweep::SweepOptions options;
-  options.cache = &cache;
   options.out_dir = a.out_dir;
   options.jobs = a.jobs;
   options.resume = a.resume;
@@ -269,9 +266,7 @@ int RunSweep(const std::vector<std::string>& args, int* argc, char*** argv) {
     std::cerr << "scole-sim: warning: report key '" << k << "' is in no case's summary.json (docs/results.md)\n";
   if (!a.quiet)
     std::cout << "sweep: " << spec.cases.size() << " cases: " << Tally(all) << "; table " << a.out_dir
-              << "/sweep.csv\n"
-              << "sweep: build cache (one per process, shared by its threads): " << cache.misses() << " built, "
-              << cache.hits() << " reused\n";
+              << "/sweep.csv\n";
   return 0;
 }
 

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <sstream>
 #include <string>
@@ -214,10 +215,10 @@ std::string WithoutTimings(const std::string& table) {
 
 TEST(sweep_Cache, TwoThreadsBuildTheModelOnceAndTabulateAsOne) {
   // The bundled sweep (nine cases on one model, maneuver axis and equations; one input error),
-  // coarser output: with -j 2 the process's one cache builds the model and each operator once,
-  // as -j 1 does (a cache per thread built them twice), and the table is the -j 1 one.
-  SweepSpec spec = LoadSweep(std::string(SCOLE_SOURCE_DIR) + "/data/sweeps/roll30-mmax-actuation.yaml");
-  spec.base_overrides.push_back(io::ParseSetArgument("simulation.output_step=0.05"));
+  // as `scole-sim sweep data/sweeps/roll30-mmax-actuation.yaml -j 2` runs it: the process's one
+  // cache builds the model and each operator once, as -j 1 does (a cache per thread built them
+  // twice), and the table is the -j 1 one.
+  const SweepSpec spec = LoadSweep(std::string(SCOLE_SOURCE_DIR) + "/data/sweeps/roll30-mmax-actuation.yaml");
   const fs::path dir = fs::temp_directory_path() / ("scole-sweep-cache-test-" + std::to_string(::getpid()));
   std::map<int, std::map<std::string, long>> builds;
   std::map<int, std::string> tables;
@@ -232,6 +233,9 @@ TEST(sweep_Cache, TwoThreadsBuildTheModelOnceAndTabulateAsOne) {
     tables[jobs] = WithoutTimings(SweepTable(spec, results));
     builds[jobs] = cache.builds();
     EXPECT_GT(cache.hits(), 0);
+    std::cout << "-j " << jobs << ": " << cache.misses() << " built, " << cache.hits() << " reused:";
+    for (const auto& [type, count] : builds[jobs]) std::cout << " " << type << " x" << count;
+    std::cout << "\n";
   }
   fs::remove_all(dir);
   EXPECT_EQ(tables[1], tables[2]);
