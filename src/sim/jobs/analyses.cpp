@@ -11,7 +11,7 @@ std::vector<MatrixSet> FreeSpaceMatrices(const Plan& plan, const Built& built) {
   std::vector<MatrixSet> sets;
   const SimulationConfig& c = plan.simulation();
   if (c.export_times.empty() || plan.scenario->environment.type != EnvironmentType::kSpace) return sets;
-  const dynamics::FirstOrderFree full(built.integrals(), plan.stiffening);
+  const dynamics::FirstOrderFree full(built.shared_integrals(), plan.stiffening);
   for (double t : c.export_times) {
     dynamics::ReferenceMotion r;
     plan.reference.Motion(t, r);

@@ -38,6 +38,8 @@ class Built {
   const model::Spacecraft& spacecraft() const { return model_->spacecraft; }
   const dynamics::InertiaIntegrals& integrals() const { return model_->integrals; }
   const std::shared_ptr<const BuiltModel>& shared() const { return model_; }
+  /// The integrals, sharing ownership of the model (an aliasing pointer).
+  std::shared_ptr<const dynamics::InertiaIntegrals> shared_integrals() const { return {model_, &model_->integrals}; }
   /// What `make` (returning std::shared_ptr<const T>) builds from this model; `what` names
   /// everything else it is built from.
   template <class T, class Make>

@@ -110,8 +110,7 @@ namespace {
 // The free-space perturbation operators of a run, built from the model and the simulation
 // settings (shared with other runs through the cache), and what the recording needs of them.
 struct FreeOperators {
-  std::shared_ptr<const void> keep_full;              // owns *full
-  const dynamics::FirstOrderFree* full = nullptr;     // Eq. 50
+  std::shared_ptr<const dynamics::FirstOrderFree> full;  // Eq. 50
   std::shared_ptr<const dynamics::QuasiModal> quasi;  // Eq. 67, when integrated
   std::shared_ptr<const dynamics::SingleAxisLinear> single_axis;  // what is integrated
   std::shared_ptr<const dynamics::QuasiModal> modal_basis;  // the pre-maneuver modes
@@ -128,16 +127,10 @@ FreeOperators MakeFreeOperators(const Plan& plan, const Built& built) {
                                " damping " + KeyOf(c.damping_ratio);
   const int n_modes = c.modes > 0 ? c.modes : 20;
   FreeOperators ops;
-  // Full order (Eq. 50) holds a reference to the integrals: its entry keeps them alive.
-  struct FullOrder {
-    std::shared_ptr<const BuiltModel> keep;
-    dynamics::FirstOrderFree op;
-  };
-  const auto full_entry = built.Cached<FullOrder>("first order " + settings, [&] {
-    return std::shared_ptr<const FullOrder>(new FullOrder{built.shared(), dynamics::FirstOrderFree(ii, stiff, c.damping_ratio)});
+  // Full order (Eq. 50) shares the model's integrals.
+  ops.full = built.Cached<dynamics::FirstOrderFree>("first order " + settings, [&] {
+    return std::make_shared<const dynamics::FirstOrderFree>(built.shared_integrals(), stiff, c.damping_ratio);
   });
-  ops.full = &full_entry->op;
-  ops.keep_full = full_entry;
   const bool use_quasi = c.equations == SimulationConfig::Equations::kQuasiModal;
   const std::string quasi_key = "quasi-modal " + std::to_string(n_modes) + " " + settings;
   if (use_quasi)
