@@ -6,15 +6,19 @@
 configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in
                ${PROJECT_BINARY_DIR}/include/scole/version.hpp @ONLY)
 
+# scole_module(<name> SOURCES ... DEPS ... PRIVATE_DEPS ...): the static library scole_<name>,
+# known as scole::<name> in this build and in the installed package (cmake/ScoleInstall.cmake).
+# Its private headers (src/<name>/*.hpp) are included file-relative: no module sees another's.
 function(scole_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(scole_${name} STATIC ${M_SOURCES})
   add_library(scole::${name} ALIAS scole_${name})
+  set_target_properties(scole_${name} PROPERTIES EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY SCOLE_MODULE_TARGETS scole_${name})
   target_include_directories(scole_${name}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
            $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
-           $<INSTALL_INTERFACE:include>
-    PRIVATE ${PROJECT_SOURCE_DIR}/src)
+           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(scole_${name} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS})
   scole_target_warnings(scole_${name})
 endfunction()
@@ -42,6 +46,9 @@ scole_module(sim SOURCES sim/scenario_file.cpp sim/scenario_print.cpp sim/run_ca
                          sim/pictures.cpp sim/picture_plots.cpp sim/build_cache.cpp
              DEPS scole::io scole::dynamics scole::maneuver
              PRIVATE_DEPS yaml-cpp::yaml-cpp scole::render)
+# TEMPORARY: sim and sweep still include io's private src/io/yaml_reader.hpp (scenario_file.cpp,
+# run_case.cpp, sweep_file.cpp); remove these two lines when the config schema moves it out.
+target_include_directories(scole_sim PRIVATE ${PROJECT_SOURCE_DIR}/src)
 if(SCOLE_HAVE_HDF5)
   target_link_libraries(scole_io PRIVATE HDF5::HDF5)
   target_compile_definitions(scole_io PRIVATE SCOLE_HAVE_HDF5)
@@ -49,6 +56,7 @@ endif()
 # sweep: parameter sweeps over a scenario (threads; MPI ranks when built with MPI).
 scole_module(sweep SOURCES sweep/sweep_file.cpp sweep/sweep_runner.cpp sweep/communicator.cpp
              DEPS scole::sim PRIVATE_DEPS yaml-cpp::yaml-cpp Threads::Threads)
+target_include_directories(scole_sweep PRIVATE ${PROJECT_SOURCE_DIR}/src)  # TEMPORARY, as sim's
 if(SCOLE_HAVE_MPI)
   target_link_libraries(scole_sweep PRIVATE MPI::MPI_CXX)
   target_compile_definitions(scole_sweep PRIVATE SCOLE_HAVE_MPI)
@@ -61,5 +69,6 @@ scole_module(render SOURCES render/scene.cpp render/image.cpp render/renderer.cp
 
 add_library(scole_scole INTERFACE)
 add_library(scole::scole ALIAS scole_scole)
+set_target_properties(scole_scole PROPERTIES EXPORT_NAME scole)
 target_link_libraries(scole_scole INTERFACE scole::sweep scole::sim scole::dynamics scole::integrate scole::maneuver
                       scole::render)

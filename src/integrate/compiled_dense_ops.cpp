@@ -1,4 +1,4 @@
-#include "integrate/compiled_dense_ops.hpp"
+#include "compiled_dense_ops.hpp"
 
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>

@@ -1,4 +1,4 @@
-#include "integrate/compiled_vector_ops.hpp"
+#include "compiled_vector_ops.hpp"
 
 #include <algorithm>
 #include <cmath>

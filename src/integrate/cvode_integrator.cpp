@@ -11,8 +11,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "integrate/compiled_dense_ops.hpp"
-#include "integrate/compiled_vector_ops.hpp"
+#include "compiled_dense_ops.hpp"
+#include "compiled_vector_ops.hpp"
 #include "scole/core/error.hpp"
 
 namespace scole::integrate {

@@ -5,7 +5,7 @@
 #include <cctype>
 #include <variant>
 
-#include "io/yaml_reader.hpp"
+#include "yaml_reader.hpp"
 
 namespace scole::io {
 

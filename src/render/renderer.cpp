@@ -11,7 +11,7 @@
 #include <cmath>
 #include <optional>
 
-#include "render/text.hpp"
+#include "text.hpp"
 #include "scole/core/error.hpp"
 #include "scole/render/renderer.hpp"
 

@@ -1,11 +1,11 @@
-#include "sim/job.hpp"
+#include "job.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
-#include "sim/format.hpp"
+#include "format.hpp"
 
 namespace scole::sim::detail {
 namespace {

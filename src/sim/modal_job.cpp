@@ -5,7 +5,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "sim/format.hpp"
+#include "format.hpp"
 
 #include "scole/model/modes.hpp"
 #include "scole/model/statics.hpp"

@@ -5,8 +5,8 @@
 
 #include "scole/dynamics/nonlinear_lab.hpp"
 #include "scole/model/statics.hpp"
-#include "sim/format.hpp"
-#include "sim/job.hpp"
+#include "format.hpp"
+#include "job.hpp"
 
 namespace scole::sim::detail {
 

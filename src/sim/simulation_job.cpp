@@ -5,8 +5,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "sim/format.hpp"
-#include "sim/job.hpp"
+#include "format.hpp"
+#include "job.hpp"
 
 namespace scole::sim {
 
