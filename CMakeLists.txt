@@ -15,11 +15,13 @@ option(SCOLE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer"
 option(SCOLE_WERROR "Treat warnings as errors" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(ScoleDependencies)
 include(ScoleWarnings)
 
 add_subdirectory(src)
 add_subdirectory(apps)
+include(ScoleInstall)
 if(SCOLE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

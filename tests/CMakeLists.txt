@@ -25,3 +25,4 @@ add_subdirectory(maneuver)  # maneuver planning
 add_subdirectory(render)    # scene, OSMesa renderer, mesh files, plots, VTK series
 add_subdirectory(sim)       # the pictures of a run, the scenario's output: section
 add_subdirectory(sweep)     # sweep files, the sweep table
+add_subdirectory(package)   # the installed package, used by a project outside this tree
