@@ -26,3 +26,4 @@ add_subdirectory(render)    # scene, OSMesa renderer, mesh files, plots, VTK ser
 add_subdirectory(sim)       # the pictures of a run, the scenario's output: section
 add_subdirectory(sweep)     # sweep files, the sweep table
 add_subdirectory(package)   # the installed package, used by a project outside this tree
+add_subdirectory(layering)  # #include edges against the README's module table; no outside paths
