@@ -1,4 +1,4 @@
-# Third-party packages (Debian 12 names and CMake targets: ../shared/spec/toolchain.md).
+# Third-party packages (Debian 12 names, CMake targets and their pitfalls: docs/building.md).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 if(NOT TARGET yaml-cpp::yaml-cpp)

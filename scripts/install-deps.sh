@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages scole-sim needs, skipping those already present.
-# Usage (as root): scripts/install-deps.sh        (see docs/../../shared/spec/toolchain.md)
+# Usage (as root): scripts/install-deps.sh        (see docs/building.md)
 set -euo pipefail
 pkgs=(cmake g++ make pkgconf
   libeigen3-dev libsundials-dev liburdfdom-dev libassimp-dev

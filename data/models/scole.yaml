@@ -1,5 +1,5 @@
 # NASA SCOLE laboratory article (Meirovitch & Quinn 1987, Sec. VIII), in ft-slug-s.
-# Geometry reconstructed in ../shared/spec/scole-geometry.md from the paper's own mass data
+# Geometry reconstructed in docs/scole-geometry.md from the paper's own mass data
 # (its Fig. 3 is lost). Status of each number: [C] stated in the paper, [I] inferred by a fit to
 # the paper's mass properties and zero-gravity frequencies, [G] guessed.
 # Frame x0 y0 z0: origin O at the plate's centre of mass, x0 toward the CMG end, z0 up.

@@ -1,4 +1,4 @@
-// The maneuver planner against the reconstruction in ../shared/spec/scole-geometry.md and
+// The maneuver planner against the reconstruction in docs/scole-geometry.md and
 // against direct integration of the rigid equation.
 #include <gtest/gtest.h>
 

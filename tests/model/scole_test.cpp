@@ -46,7 +46,7 @@ TEST(ScoleMass, TotalMassCentreAndInertiaAboutTheJoint) {
   const Mat3 I = mp.InertiaAbout(B);
   const Mat3& P = *ref.inertia_about_joint;
   // Diagonal 1 %: the plate inertia was fitted to it. Products xz, yz 4 %: they follow from
-  // the reconstructed positions, not fitted (the spec's own fit gives 0.5 % and 3.2 %).
+  // the reconstructed positions, not fitted (docs/scole-geometry.md: 0.5 % and 3.2 %).
   for (int i = 0; i < 3; ++i) EXPECT_LT(Rel(I(i, i), P(i, i)), 0.01) << "I_B(" << i << i << ")";
   EXPECT_LT(Rel(I(0, 2), P(0, 2)), 0.04) << "I_B xz " << I(0, 2);
   EXPECT_LT(Rel(I(1, 2), P(1, 2)), 0.04) << "I_B yz " << I(1, 2);
@@ -122,7 +122,8 @@ TEST(ScoleModes, ZeroGravityFlexibleFrequenciesMatchTable4Column2) {
   // Six rigid-body modes at zero: |f| below 1e-4 Hz (round-off of an O(1e6) stiffness).
   for (int i = 0; i < 6; ++i) EXPECT_LT(std::abs(f[i]), 1e-4) << "rigid mode " << i;
   // The ten flexible modes (rows 6-11, 14, 18-20) within 1 %: the geometry reproduces them
-  // within 0.8 % in an independent FE; the rest is the reconstruction (spec: 0.4 % rms).
+  // within 0.8 % in an independent FE; the rest is the reconstruction (0.4 % rms,
+  // docs/scole-geometry.md).
   for (int i = 6; i < 16; ++i) EXPECT_LT(Rel(f[i], p[i]), 0.01) << "mode " << i + 1 << ": " << f[i];
 }
 
@@ -135,7 +136,7 @@ TEST(ScoleModes, LaboratoryFrequenciesWithinTheBandsOfAConsistentModel) {
   const std::vector<double>& p = s.reference->frequencies_laboratory;
   ASSERT_EQ(p.size(), 20u);
   // Bands reached by a fully nonlinear beam model of this geometry linearised about its
-  // sagged state (../shared/spec/scole-geometry.md): rocking 5 % (their frequency squared
+  // sagged state (docs/scole-geometry.md): rocking 5 % (their frequency squared
   // is a 27 % remainder of terms 300 times larger); first bending pair 4 % (the paper's
   // +6.8 % gravity stiffening is about twice what a consistent model gives); cable strings
   // 3 % (the paper's cable is coarsely meshed); the rest 2 %.

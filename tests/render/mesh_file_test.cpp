@@ -49,7 +49,7 @@ TEST(render_MeshFile, ShuttlePlateIsTheTrapezoidOfTheGeometrySpec) {
   EXPECT_EQ(m.num_triangles(), 12);
   BoundingBox box;
   for (const Vec3& v : m.vertices) box.Extend(v);
-  // Numbers of docs/../shared/spec/scole-geometry.md; the OBJ stores 6 decimals.
+  // Numbers of docs/scole-geometry.md; the OBJ stores 6 decimals.
   EXPECT_NEAR(box.min.x(), -2.6708, 1e-6);
   EXPECT_NEAR(box.max.x(), 3.2992, 1e-6);
   EXPECT_NEAR(box.max.y(), 1.93, 1e-6);
