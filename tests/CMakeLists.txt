@@ -25,5 +25,6 @@ add_subdirectory(maneuver)  # maneuver planning
 add_subdirectory(render)    # scene, OSMesa renderer, mesh files, plots, VTK series
 add_subdirectory(sim)       # the pictures of a run, the scenario's output: section
 add_subdirectory(sweep)     # sweep files, the sweep table
+add_subdirectory(golden)    # byte-identical outputs of every bundled scenario
 add_subdirectory(package)   # the installed package, used by a project outside this tree
 add_subdirectory(layering)  # #include edges against the README's module table; no outside paths
