@@ -84,10 +84,17 @@ def check_file(root, path, module, folder, public, allowed, src_only):
             resolved = os.path.normpath(os.path.join(os.path.dirname(path), name))
             inside = resolved.startswith(os.path.join(root, folder) + os.sep)
             if not os.path.isfile(resolved) or not inside:
-                owner = name.split("/")[0]
-                whose = f"{owner}'s private header" if os.path.isfile(
-                    os.path.join(root, "src", name)) else f"not a file in {folder}/"
+                whose = whose_header(root, resolved, name, folder)
                 yield f'{where}: {module} includes "{name}", {whose}'
+
+
+def whose_header(root, resolved, name, folder):
+    """Names the module whose private header `name` is: found file-relative, or through src/."""
+    src = os.path.join(root, "src")
+    for path in (resolved, os.path.join(src, name)):
+        if os.path.isfile(path) and path.startswith(src + os.sep):
+            return os.path.relpath(path, src).split(os.sep)[0] + "'s private header"
+    return f"not a file in {folder}/"
 
 
 def check_includes(root):
@@ -98,7 +105,8 @@ def check_includes(root):
         if "/" in module:
             folders = [(module, False, src_ok)]
         else:
-            folders = [(f"include/scole/{module}", True, public_ok), (f"src/{module}", False, src_ok)]
+            folders = [(f"include/scole/{module}", True, public_ok),
+                       (f"src/{module}", False, src_ok)]
         for folder, public, allowed in folders:
             for path in source_files(root, folder):
                 yield from check_file(root, path, module, folder, public, allowed,
@@ -110,7 +118,8 @@ def check_includes(root):
 
 
 def tracked_files(root):
-    """git's files (tracked, or new and not ignored); outside a git checkout, all but build trees."""
+    """git's files (tracked, or new and not ignored); outside a git checkout, all files but
+    build trees."""
     git = subprocess.run(["git", "-C", root, "ls-files", "-z", "--cached", "--others",
                           "--exclude-standard"], capture_output=True)
     if git.returncode == 0:
@@ -133,7 +142,8 @@ def check_self_contained(root):
             continue
         for number, line in enumerate(open(path, "rb"), 1):
             if outside.search(line):
-                yield f"{rel}:{number}: points outside the repository: {line.decode(errors='replace').strip()}"
+                text = line.decode(errors="replace").strip()
+                yield f"{rel}:{number}: points outside the repository: {text}"
 
 
 def main():
