@@ -34,21 +34,22 @@ scole_module(model SOURCES model/spacecraft.cpp model/statics.cpp model/modes.cp
              DEPS scole::fe)
 scole_module(dynamics SOURCES dynamics/inertia_integrals.cpp dynamics/flexible_body.cpp dynamics/nonlinear_free.cpp dynamics/nonlinear_lab.cpp dynamics/linearize.cpp dynamics/first_order.cpp
              DEPS scole::model scole::integrate)
-scole_module(maneuver SOURCES maneuver/profile.cpp maneuver/actuation.cpp DEPS scole::model)
-scole_module(io SOURCES io/yaml_reader.cpp io/config_override.cpp io/hdf5_results.cpp io/model_file.cpp io/urdf_reader.cpp io/json.cpp
+scole_module(maneuver SOURCES maneuver/profile.cpp maneuver/actuation.cpp maneuver/maneuver_config.cpp
+             DEPS scole::model)
+scole_module(io SOURCES io/yaml_reader.cpp io/config_node.cpp io/yaml_archive.cpp io/config_override.cpp io/hdf5_results.cpp io/model_file.cpp io/urdf_reader.cpp io/json.cpp
              DEPS scole::model PRIVATE_DEPS yaml-cpp::yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge)
-scole_module(sim SOURCES sim/scenario_file.cpp sim/scenario_print.cpp sim/run_case.cpp sim/modal_job.cpp
+scole_module(sim SOURCES sim/scenario_file.cpp sim/run_case.cpp sim/modal_job.cpp
                          sim/simulation_job.cpp sim/job.cpp sim/run_nonlinear.cpp sim/run_linear.cpp
-                         sim/pictures.cpp sim/picture_plots.cpp sim/build_cache.cpp
+                         sim/pictures.cpp sim/pictures_config.cpp sim/picture_plots.cpp sim/build_cache.cpp
              DEPS scole::io scole::dynamics scole::maneuver
-             PRIVATE_DEPS yaml-cpp::yaml-cpp scole::render)
+             PRIVATE_DEPS scole::render)
 if(SCOLE_HAVE_HDF5)
   target_link_libraries(scole_io PRIVATE HDF5::HDF5)
   target_compile_definitions(scole_io PRIVATE SCOLE_HAVE_HDF5)
 endif()
 # sweep: parameter sweeps over a scenario (threads; MPI ranks when built with MPI).
 scole_module(sweep SOURCES sweep/sweep_file.cpp sweep/sweep_runner.cpp sweep/communicator.cpp
-             DEPS scole::sim PRIVATE_DEPS yaml-cpp::yaml-cpp Threads::Threads)
+             DEPS scole::sim PRIVATE_DEPS Threads::Threads)
 if(SCOLE_HAVE_MPI)
   target_link_libraries(scole_sweep PRIVATE MPI::MPI_CXX)
   target_compile_definitions(scole_sweep PRIVATE SCOLE_HAVE_MPI)

@@ -26,7 +26,10 @@ InputError::InputError(SourceLocation where, std::string key, std::string messag
                        std::string value, std::string allowed)
     : std::runtime_error(Format(where, key, message, value, allowed)),
       where_(std::move(where)),
-      key_(std::move(key)) {}
+      key_(std::move(key)),
+      message_(std::move(message)),
+      value_(std::move(value)),
+      allowed_(std::move(allowed)) {}
 
 NumericalError::NumericalError(std::string message, std::string flag, double last_good_time)
     : std::runtime_error(std::move(message)), flag_(std::move(flag)),

@@ -28,14 +28,14 @@ std::string FlagName(int flag) {
 }  // namespace
 
 void CvodeOptions::Validate() const {
-  auto bad = [](const char* key, double v, const char* allowed) {
-    throw InputError({}, std::string("solver.") + key, "out of range", std::to_string(v), allowed);
+  auto bad = [](const char* key, const std::string& v, const char* allowed) {
+    throw InputError({}, key, "out of range", v, allowed);
   };
-  if (!(rtol > 0 && rtol < 1)) bad("rtol", rtol, "0 < rtol < 1");
-  if (!(atol > 0)) bad("atol", atol, "atol > 0");
-  if (max_steps < 1) bad("max_steps", static_cast<double>(max_steps), "an integer >= 1");
-  if (max_step < 0) bad("max_step", max_step, "0 (no limit) or a positive time");
-  if (max_order < 0 || max_order > 12) bad("max_order", max_order, "0 (default) to 5 (BDF) or 12 (Adams)");
+  if (!(rtol > 0 && rtol < 1)) bad("rtol", std::to_string(rtol), "0 < rtol < 1");
+  if (!(atol > 0)) bad("atol", std::to_string(atol), "atol > 0");
+  if (max_steps < 1) bad("max_steps", std::to_string(max_steps), "an integer >= 1");
+  if (max_step < 0) bad("max_step", std::to_string(max_step), "0 (no limit) or a positive time");
+  if (max_order < 0 || max_order > 12) bad("max_order", std::to_string(max_order), "0 (default) to 12");
 }
 
 struct CvodeIntegrator::Impl {

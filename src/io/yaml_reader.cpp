@@ -82,14 +82,20 @@ void YamlReader::ExpectMap() const {
 }
 
 void YamlReader::ExpectMap(std::initializer_list<const char*> allowed) const {
+  ExpectMap(std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void YamlReader::ExpectMap(const std::vector<std::string>& allowed) const {
   ExpectMap();
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string k = it->first.Scalar();
     bool ok = false;
-    for (const char* a : allowed) ok = ok || k == a;
+    for (const std::string& a : allowed) ok = ok || k == a;
     if (!ok) {
+      std::string list;
+      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
       const std::string p = path_.empty() ? k : path_ + "." + k;
-      throw InputError(Locate(p, it->first.Mark()), p, "unknown key", k, Join(allowed));
+      throw InputError(Locate(p, it->first.Mark()), p, "unknown key", k, list);
     }
   }
 }
@@ -117,6 +123,24 @@ std::vector<std::pair<std::string, YamlReader>> YamlReader::Items() const {
     out.emplace_back(k, Child(it->second, path_.empty() ? k : path_ + "." + k));
   }
   return out;
+}
+
+std::optional<YamlReader> YamlReader::Find(const std::string& rel) const {
+  // Recursive, one step per call: a YamlReader is never assigned (assigning a YAML::Node
+  // writes into the tree it refers to).
+  std::size_t i = rel.empty() || rel[0] != '.' ? 0 : 1;
+  if (i >= rel.size()) return *this;
+  if (rel[i] == '[') {
+    const std::size_t close = rel.find(']', i);
+    if (close == std::string::npos) return std::nullopt;
+    const std::size_t index = std::stoul(rel.substr(i + 1, close - i - 1));
+    if (!IsSequence() || index >= size()) return std::nullopt;
+    return At(index).Find(rel.substr(close + 1));
+  }
+  const std::size_t end = std::min(rel.find_first_of(".[", i), rel.size());
+  const std::string key = rel.substr(i, end - i);
+  if (!Has(key)) return std::nullopt;
+  return (*this)[key].Find(rel.substr(end));
 }
 
 std::string YamlReader::AsString() const {

@@ -38,6 +38,7 @@ class YamlReader {
   bool Has(const std::string& key) const { return node_.IsMap() && node_[key]; }
   /// Requires a map whose keys are all in `allowed`.
   void ExpectMap(std::initializer_list<const char*> allowed) const;
+  void ExpectMap(const std::vector<std::string>& allowed) const;
   void ExpectMap() const;  ///< any keys
   void ExpectSequence() const;
 
@@ -45,6 +46,8 @@ class YamlReader {
   YamlReader At(std::size_t i) const;                   ///< element of a sequence
   std::size_t size() const { return node_.size(); }
   std::vector<std::pair<std::string, YamlReader>> Items() const;  ///< map entries in file order
+  /// The node at a relative key path (`a.b[2]`), if present.
+  std::optional<YamlReader> Find(const std::string& relative_path) const;
 
   std::string AsString() const;
   double AsDouble() const;

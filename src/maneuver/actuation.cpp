@@ -9,14 +9,7 @@
 
 namespace scole::maneuver {
 
-const char* ToString(SchemeSpec::Type t) {
-  switch (t) {
-    case SchemeSpec::Type::kShuttle: return "shuttle";
-    case SchemeSpec::Type::kDistributed: return "distributed";
-    case SchemeSpec::Type::kDiscrete: return "discrete";
-  }
-  return "?";
-}
+const char* ToString(SchemeSpec::Type t) { return NameOf(t); }
 
 namespace {
 
@@ -80,7 +73,7 @@ Actuation::Actuation(const model::Spacecraft& sc, const SchemeSpec& spec) : sc_(
   R.topRows(na) /= s;
   Eigen::FullPivHouseholderQR<Mat> qr(C);
   if (qr.rank() < 6)
-    throw InputError({}, "actuation.schemes." + spec.name + ".actuators",
+    throw InputError({}, "actuators",
                      "the actuators cannot produce every force and moment the maneuver needs",
                      "rank " + std::to_string(qr.rank()) + " of 6",
                      "forces and moments whose resultants span all six directions (e.g. the shuttle's six)");

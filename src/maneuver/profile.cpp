@@ -33,7 +33,7 @@ BangBang::BangBang(double inertia, double angle, double max_moment, double lambd
     : I_(inertia), angle_(std::abs(angle)), Mmax_(max_moment), lambda_(lambda), sign_(angle < 0 ? -1.0 : 1.0),
       Ts_(sample_period) {
   if (!(inertia > 0 && max_moment > 0 && lambda >= 0 && angle != 0 && sample_period >= 0))
-    throw InputError({}, "maneuver",
+    throw InputError({}, "",
                      "bang-bang needs inertia > 0, max_moment > 0, lambda >= 0, angle != 0, sample_period >= 0");
   const double T = 2 * std::sqrt(angle_ * I_ / Mmax_);  // ideal rest-to-rest time
   if (lambda_ <= 0) {
@@ -172,10 +172,10 @@ TableProfile::TableProfile(double inertia, std::vector<double> t, std::vector<do
     : I_(inertia), t_(std::move(t)), y_(std::move(theta)) {
   const int n = static_cast<int>(t_.size());
   if (n < 2 || y_.size() != t_.size())
-    throw InputError({}, "maneuver.table", "a table needs at least two rows of [time, angle]");
+    throw InputError({}, "table", "a table needs at least two rows of [time, angle]");
   for (int i = 1; i < n; ++i)
     if (!(t_[i] > t_[i - 1]))
-      throw InputError({}, "maneuver.table", "times must increase strictly", std::to_string(t_[i]));
+      throw InputError({}, "table", "times must increase strictly", std::to_string(t_[i]));
   // Clamped spline (zero end slopes): tridiagonal system for the second derivatives.
   std::vector<double> a(n), b(n), c(n), d(n);
   for (int i = 0; i < n; ++i) {

@@ -95,10 +95,10 @@ Job::Job(const Scenario& scenario, const ProgressFn& progress_fn, BuildCache* ca
   t_man = ref.profile ? ref.profile->final_time() : 0.0;
   t_end = c.duration > 0 ? c.duration : t_man + 2.0;
 
-  co.method = c.method == "adams" ? integrate::Method::kAdams : integrate::Method::kBdf;
-  co.rtol = c.rtol;
-  co.atol = c.atol;
-  co.max_order = c.max_order;
+  co.method = c.solver.method;
+  co.rtol = c.solver.rtol;
+  co.atol = c.solver.atol;
+  co.max_order = c.solver.max_order;
   co.Validate();
   stiff = c.consistent_stiffening ? dynamics::Stiffening::kConsistent : dynamics::Stiffening::kConventional;
 

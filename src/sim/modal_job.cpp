@@ -103,9 +103,9 @@ ModalJobResult RunModalJob(const Scenario& s) {
   if (lab) {
     const model::GravityEquilibrium eq = model::SolveGravityEquilibrium(sc, s.environment.gravity);
     model::LinearizationTerms terms;
-    terms.preload = s.modes.preload;
-    terms.rigid_gravity = s.modes.rigid_gravity;
-    terms.rotation_coupling = s.modes.rotation_coupling;
+    terms.preload = s.modes.terms.preload;
+    terms.rigid_gravity = s.modes.terms.rigid_gravity;
+    terms.rotation_coupling = s.modes.terms.rotation_coupling;
     K = model::LinearizedStiffness(sc, eq, terms);
     const Vec3 d = eq.center_of_mass_sagged - eq.center_of_mass_undeformed;
     rep << "\nStatic equilibrium under gravity (g = " << Fmt("%.5f", s.environment.gravity) << " " << L

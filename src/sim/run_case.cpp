@@ -5,7 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "io/yaml_reader.hpp"
+#include "scole/io/config_node.hpp"
 #include "scole/core/error.hpp"
 #include "scole/io/hdf5_results.hpp"
 #include "scole/io/json.hpp"
@@ -40,11 +40,8 @@ std::string CaseConfigText(const std::string& config, const std::vector<io::Conf
   } catch (const InputError&) {
   }
   try {
-    YAML::Node tree = io::detail::LoadYamlFile(config);
-    io::detail::ApplyOverrides(tree, overrides);
-    YAML::Emitter e;
-    e << tree;
-    return "# scole-sim: " + config + " with the overrides applied (it does not load)\n" + e.c_str() + "\n";
+    return "# scole-sim: " + config + " with the overrides applied (it does not load)\n" +
+           io::OverriddenYamlText(config, overrides) + "\n";
   } catch (const InputError&) {
     return "";
   }

@@ -1,50 +1,240 @@
+// Loading and printing a scenario (docs/config.md). One row of kSections per top-level key:
+// its reader reads the section's struct through io's strict YAML read archive (types, forms,
+// unknown keys, the struct's own Validate()) and then checks what needs the model or the
+// other sections; its printer writes the same struct with the write archive, so that
+// --print-config reads back to the same Scenario.
 #include <Eigen/LU>
-#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <memory>
 
-#include "io/yaml_reader.hpp"
-#include "scole/io/hdf5_results.hpp"
+#include "scole/io/config_node.hpp"
 #include "scole/io/model_file.hpp"
+#include "scole/io/yaml_archive.hpp"
 #include "scole/sim/scenario.hpp"
 
 namespace scole::sim {
 
-using io::detail::YamlReader;
+using io::ConfigNode;
+using io::FailAt;
+using io::YamlReadArchive;
+using io::YamlWriteArchive;
 
-const char* ToString(SimulationConfig::Equations e) {
-  switch (e) {
-    case SimulationConfig::Equations::kNonlinear: return "nonlinear";
-    case SimulationConfig::Equations::kFirstOrder: return "first_order";
-    case SimulationConfig::Equations::kQuasiModal: return "quasi_modal";
-  }
-  return "?";
+const char* ToString(SimulationConfig::Equations e) { return NameOf(e); }
+const char* ToString(EnvironmentType t) { return NameOf(t); }
+
+void EnvironmentConfig::Validate() const {
+  if (eccentricity >= 1)
+    throw InputError({}, "eccentricity", "not a closed orbit", std::to_string(eccentricity), "0 <= e < 1");
 }
 
-const char* ToString(EnvironmentType t) {
-  switch (t) {
-    case EnvironmentType::kSpace: return "space";
-    case EnvironmentType::kOrbit: return "orbit";
-    case EnvironmentType::kLaboratory: return "laboratory";
-  }
-  return "?";
+void ModesConfig::Validate() const {
+  if (count < 1 || count > 500)
+    throw InputError({}, "count", "out of range", std::to_string(count), "an integer from 1 to 500");
+}
+
+void SimulationConfig::Validate() const {
+  auto range = [](const char* key, int v, int lo, int hi, const char* allowed) {
+    if (v < lo || v > hi) throw InputError({}, key, "out of range", std::to_string(v), allowed);
+  };
+  range("modes", modes, 0, 2000, "0 to 2000");
+  range("cable_modes", cable_modes, 0, 500, "0 (every FE DOF) to 500");
+  if (damping_ratio >= 1)
+    throw InputError({}, "damping_ratio", "out of range", std::to_string(damping_ratio), "0 <= ratio < 1");
+  if (export_times.size() > 100)
+    throw InputError({}, "export_matrices_at", "too many export times", std::to_string(export_times.size()),
+                     "at most 100");
+  if (eigen_times.size() > 200)
+    throw InputError({}, "eigenvalues_at", "too many times", std::to_string(eigen_times.size()), "at most 200");
+  range("eigen_count", eigen_count, 1, 500, "1 to 500");
 }
 
 namespace {
 
-std::vector<double> Doubles(const YamlReader& r) {
+bool InLaboratory(const Scenario& s) { return s.environment.type == EnvironmentType::kLaboratory; }
+
+/// The `simulation` section's keys, which depend on the environment (cable_modes).
+struct SimulationKeys {
+  SimulationConfig& config;
+  bool laboratory;
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    config.Serialize(a, laboratory);
+  }
+  void Validate() const { config.Validate(); }
+};
+
+// --- actuation: the schemes as written (points by name), and as used (points by coordinates)
+
+/// One discrete actuator as written: {name, force: DIRECTION, point: NAME} or {name, moment: AXIS}.
+struct ActuatorKeys {
+  std::optional<std::string> name;  ///< default: SCHEME_j
+  std::optional<Vec3> force, moment;
+  std::optional<std::string> point;  ///< a name under the model's `points`
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit(Key("name", &name));
+    a.Visit(Key("force", &force, {.form = Form::kAxis}));
+    a.Visit(Key("moment", &moment, {.form = Form::kAxis}));
+    a.Visit(Key("point", &point, {.required = force.has_value() && !moment.has_value()}));
+  }
+  void Validate() const {
+    if (force.has_value() == moment.has_value())
+      throw InputError({}, "", "an actuator has either 'force' or 'moment'", "",
+                       "force: DIRECTION at a point, or moment: AXIS");
+    if (moment && point)
+      throw InputError({}, "point", "a moment acts on the reference body as a whole", "", "remove 'point'");
+  }
+};
+
+/// One actuation scheme as written.
+struct SchemeKeys {
+  std::string name;
+  maneuver::SchemeSpec::Type type = maneuver::SchemeSpec::Type::kShuttle;
+  bool shuttle_actuators = false;  ///< three forces at O and three moments on the body first
+  std::vector<ActuatorKeys> actuators;
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit(Key("name", &name, {.required = true}));
+    a.Visit(Key("type", &type, {.required = true}));
+    const bool discrete = type == maneuver::SchemeSpec::Type::kDiscrete;
+    const Misplaced not_discrete{!discrete, "only for type: discrete", "remove the key"};
+    a.Visit(SCOLE_NVP(shuttle_actuators), discrete, not_discrete);
+    a.Visit(Key("actuators", &actuators, {.form = Form::kFlowMap, .omit_zero = true}), discrete, not_discrete);
+  }
+};
+
+/// The `actuation` section as written.
+struct ActuationKeys {
+  std::vector<SchemeKeys> schemes;
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit(Key("schemes", &schemes, {.required = true}));
+  }
+  void Validate() const {
+    if (schemes.empty() || schemes.size() > 20)
+      throw InputError({}, "schemes", "1 to 20 schemes", std::to_string(schemes.size()));
+  }
+};
+
+/// shuttle_actuators: three forces at O along the body axes, then three moments about them.
+std::vector<maneuver::Actuator> ShuttleActuators() {
+  using A = maneuver::Actuator;
+  std::vector<A> six;
+  for (int k = 0; k < 6; ++k)
+    six.push_back({std::string(k < 3 ? "shuttle_f" : "shuttle_m") + "xyz"[k % 3],
+                   k < 3 ? A::Kind::kForce : A::Kind::kMoment, Vec3::Zero(), Vec3::Unit(k % 3)});
+  return six;
+}
+
+maneuver::Actuator ToActuator(const ConfigNode& u, const ActuatorKeys& k, const std::string& default_name,
+                              const model::ModelSpec& model) {
+  using A = maneuver::Actuator;
+  A act;
+  act.kind = k.force ? A::Kind::kForce : A::Kind::kMoment;
+  act.direction = k.force ? *k.force : *k.moment;
+  if (k.force) {
+    const model::PointSpec* ps = model.FindPoint(*k.point);
+    if (!ps) u["point"].Fail("unknown point", *k.point, "a name under the model's 'points'");
+    act.point = ps->x;
+  }
+  act.name = k.name.value_or(default_name);
+  return act;
+}
+
+// The commands must be able to produce any force and moment the maneuver needs (the
+// resultant of a force d at p is [d; p x d], of a moment [0; d]).
+void CheckResultants(const ConfigNode& e, const maneuver::SchemeSpec& sc) {
+  Eigen::MatrixXd C(6, sc.actuators.size());
+  for (std::size_t j = 0; j < sc.actuators.size(); ++j) {
+    const auto& act = sc.actuators[j];
+    if (act.kind == maneuver::Actuator::Kind::kForce)
+      C.col(j) << act.direction, act.point.cross(act.direction);
+    else
+      C.col(j) << Vec3::Zero(), act.direction;
+  }
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(C);
+  if (lu.rank() < 6)
+    FailAt(e, "actuators", "the actuators cannot produce every force and moment the maneuver needs",
+           "rank " + std::to_string(lu.rank()) + " of 6",
+           "forces and moments whose resultants span all six directions (e.g. shuttle_actuators: true)");
+}
+
+/// A scheme as used, checked against the model, the environment and the schemes before it.
+maneuver::SchemeSpec ToScheme(const ConfigNode& e, const SchemeKeys& k, const Scenario& s) {
+  for (const auto& prev : s.actuation.schemes)
+    if (prev.name == k.name) e["name"].Fail("duplicate scheme name", k.name, "a name used once");
+  maneuver::SchemeSpec sc{k.name, k.type, {}};
+  if (k.type == maneuver::SchemeSpec::Type::kDiscrete) {
+    if (k.shuttle_actuators) sc.actuators = ShuttleActuators();
+    for (std::size_t j = 0; j < k.actuators.size(); ++j)
+      sc.actuators.push_back(
+          ToActuator(e["actuators"].At(j), k.actuators[j], sc.name + "_" + std::to_string(j), s.model));
+    if (sc.actuators.empty())
+      e.Fail("a discrete scheme needs actuators", "", "shuttle_actuators: true and/or actuators: [...]");
+    CheckResultants(e, sc);
+  }
+  if (sc.type != maneuver::SchemeSpec::Type::kShuttle && s.environment.type != EnvironmentType::kSpace)
+    e["type"].Fail(std::string("forces on the appendage are built for free space (in ") +
+                       ToString(s.environment.type) + " the maneuver's moment acts on the body)",
+                   NameOf(sc.type), "shuttle, or environment.type: space");
+  return sc;
+}
+
+/// A scheme as written: the six shuttle actuators as the flag, points by name.
+SchemeKeys ToKeys(const maneuver::SchemeSpec& sc, const model::ModelSpec& model) {
+  SchemeKeys k{sc.name, sc.type, false, {}};
+  if (sc.type != maneuver::SchemeSpec::Type::kDiscrete) return k;
+  const std::vector<maneuver::Actuator> six = ShuttleActuators();
+  std::size_t first = 0;
+  if (sc.actuators.size() >= 6) {
+    bool same = true;
+    for (int j = 0; j < 6; ++j) {
+      const maneuver::Actuator &a = sc.actuators[j], &b = six[j];
+      same = same && a.name == b.name && a.kind == b.kind && a.direction == b.direction && a.point == b.point;
+    }
+    if (same) first = 6;
+  }
+  k.shuttle_actuators = first == 6;
+  for (std::size_t j = first; j < sc.actuators.size(); ++j) {
+    const maneuver::Actuator& a = sc.actuators[j];
+    ActuatorKeys u;
+    u.name = a.name;
+    if (a.kind == maneuver::Actuator::Kind::kMoment) {
+      u.moment = a.direction;
+    } else {
+      u.force = a.direction;
+      u.point = "";
+      for (const auto& p : model.points)
+        if (p.x == a.point) u.point = p.name;
+    }
+    k.actuators.push_back(u);
+  }
+  return k;
+}
+
+// --- reference values (data/reference/*.yaml) ----------------------------------------------
+
+std::vector<double> Doubles(const ConfigNode& r) {
   r.ExpectSequence();
   std::vector<double> v;
   for (std::size_t i = 0; i < r.size(); ++i) v.push_back(r.At(i).AsDouble());
   return v;
 }
 
-PaperReference LoadReference(const std::string& path, const model::ModelSpec& model,
-                             const YamlReader& from) {
-  const YamlReader r = YamlReader::Load(path);
-  r.ExpectMap({"source", "units", "total_mass", "center_of_mass", "sagged_center_of_mass",
-               "inertia_about_joint", "frequencies_hz"});
+Mat3 Matrix3(const ConfigNode& I) {
+  I.ExpectSequence();
+  if (I.size() != 3) I.Fail("expected three rows", std::to_string(I.size()) + " rows", "a 3x3 matrix");
+  Mat3 m;
+  for (int i = 0; i < 3; ++i) m.row(i) = I.At(i).AsVec3().transpose();
+  return m;
+}
+
+PaperReference LoadReference(const std::string& path, const model::ModelSpec& model, const ConfigNode& from) {
+  const ConfigNode r = ConfigNode::Load(path);
+  r.ExpectMap({"source", "units", "total_mass", "center_of_mass", "sagged_center_of_mass", "inertia_about_joint",
+               "frequencies_hz"});
   const std::string units = r["units"].AsString();
   if (units != model.units.name)
     from.Fail("the reference values are in other units than the model", units, model.units.name);
@@ -53,16 +243,9 @@ PaperReference LoadReference(const std::string& path, const model::ModelSpec& mo
   if (r.Has("total_mass")) p.total_mass = r["total_mass"].Positive();
   if (r.Has("center_of_mass")) p.center_of_mass = r["center_of_mass"].AsVec3();
   if (r.Has("sagged_center_of_mass")) p.sagged_center_of_mass = r["sagged_center_of_mass"].AsVec3();
-  if (r.Has("inertia_about_joint")) {
-    const YamlReader I = r["inertia_about_joint"];
-    I.ExpectSequence();
-    if (I.size() != 3) I.Fail("expected three rows", std::to_string(I.size()) + " rows", "a 3x3 matrix");
-    Mat3 m;
-    for (int i = 0; i < 3; ++i) m.row(i) = I.At(i).AsVec3().transpose();
-    p.inertia_about_joint = m;
-  }
+  if (r.Has("inertia_about_joint")) p.inertia_about_joint = Matrix3(r["inertia_about_joint"]);
   if (r.Has("frequencies_hz")) {
-    const YamlReader f = r["frequencies_hz"];
+    const ConfigNode f = r["frequencies_hz"];
     f.ExpectMap({"laboratory", "space"});
     if (f.Has("laboratory")) p.frequencies_laboratory = Doubles(f["laboratory"]);
     if (f.Has("space")) p.frequencies_space = Doubles(f["space"]);
@@ -70,220 +253,10 @@ PaperReference LoadReference(const std::string& path, const model::ModelSpec& mo
   return p;
 }
 
-// --- output: the pictures' options (pictures.hpp; docs/config.md, "Pictures: output") -------
+// --- the sections: read --------------------------------------------------------------------
 
-// Instants of a picture sequence: numbers >= 0, at most PicturesConfig::kMaxInstants.
-std::vector<double> PictureTimes(const YamlReader& r) {
-  r.ExpectSequence();
-  if (r.size() > std::size_t(PicturesConfig::kMaxInstants))
-    r.Fail("too many instants", std::to_string(r.size()), "at most " + std::to_string(PicturesConfig::kMaxInstants));
-  std::vector<double> t;
-  for (std::size_t i = 0; i < r.size(); ++i) t.push_back(r.At(i).Positive(true));
-  return t;
-}
-
-// A direction in the body frame: x, y, z, -x, -y, -z, or a non-zero [x, y, z] (normalised).
-Vec3 PictureDirection(const YamlReader& r) {
-  if (r.node().IsScalar()) {
-    const std::string a = r.AsChoice({"x", "y", "z", "-x", "-y", "-z"});
-    const Vec3 e = a.back() == 'x' ? Vec3::UnitX() : a.back() == 'y' ? Vec3::UnitY() : Vec3::UnitZ();
-    return a.front() == '-' ? Vec3(-e) : e;
-  }
-  const Vec3 v = r.AsVec3();
-  if (v.norm() == 0) r.Fail("zero direction", "[0, 0, 0]", "a non-zero [x, y, z], or x, y, z, -x, -y, -z");
-  return v.normalized();
-}
-
-// An image side [px] from PicturesConfig::kMinSize to kMaxSize.
-int PictureSize(const YamlReader& r, const char* key, int def) {
-  const int v = r.Get(key, def);
-  if (v < PicturesConfig::kMinSize || v > PicturesConfig::kMaxSize)
-    r[key].Fail("image size out of range", std::to_string(v),
-                "an integer from " + std::to_string(PicturesConfig::kMinSize) + " to " +
-                    std::to_string(PicturesConfig::kMaxSize) + " px");
-  return v;
-}
-
-// A view direction and an up direction not parallel to it (`view`, `up` of a map).
-void PictureLook(const YamlReader& r, Vec3& view, Vec3& up) {
-  if (r.Has("view")) view = PictureDirection(r["view"]);
-  if (r.Has("up")) up = PictureDirection(r["up"]);
-  if (view.cross(up).norm() < 1e-6)
-    (r.Has("up") ? r["up"] : r).Fail("the up direction is parallel to the view direction", "",
-                                     "a direction not parallel to 'view'");
-}
-
-PicturesConfig::Timelapse LoadTimelapse(const YamlReader& r) {
-  r.ExpectMap({"times", "amplification", "view", "up", "width", "height"});
-  PicturesConfig::Timelapse t;
-  if (r.Has("times")) t.times = PictureTimes(r["times"]);
-  if (r.Has("amplification")) t.amplification = r["amplification"].Positive(true);
-  PictureLook(r, t.view, t.up);
-  t.width = PictureSize(r, "width", t.width);
-  t.height = PictureSize(r, "height", t.height);
-  if (t.times.size() * std::size_t(t.width) > std::size_t(PicturesConfig::kMaxCompositeWidth))
-    r["times"].Fail("the composite picture would be too wide",
-                    std::to_string(t.times.size()) + " instants x " + std::to_string(t.width) + " px",
-                    "instants x width <= " + std::to_string(PicturesConfig::kMaxCompositeWidth) + " px");
-  return t;
-}
-
-PicturesConfig::Frames LoadFrames(const YamlReader& r) {
-  r.ExpectMap({"times", "amplification", "width", "height"});
-  PicturesConfig::Frames f;
-  if (r.Has("times")) f.times = PictureTimes(r["times"]);
-  if (r.Has("amplification")) f.amplification = r["amplification"].Positive(true);
-  f.width = PictureSize(r, "width", f.width);
-  f.height = PictureSize(r, "height", f.height);
-  return f;
-}
-
-// output.modes: the modal job's mode-shape pictures.
-PicturesConfig::Modes LoadModePictures(const YamlReader& r) {
-  r.ExpectMap({"count", "amplification", "view", "up", "width", "height", "frames"});
-  using Modes = PicturesConfig::Modes;
-  Modes m;
-  m.count = r.Get("count", m.count);
-  if (m.count < 0 || m.count > Modes::kMaxCount)
-    r["count"].Fail("out of range", std::to_string(m.count),
-                    "an integer from 0 (no mode pictures) to " + std::to_string(Modes::kMaxCount));
-  if (r.Has("amplification")) {
-    m.amplification = r["amplification"].Positive();
-    if (m.amplification > 1)
-      r["amplification"].Fail("out of range", r["amplification"].node().Scalar(),
-                              "a fraction of the structure's size, > 0 and <= 1");
-  }
-  PictureLook(r, m.view, m.up);
-  m.width = PictureSize(r, "width", m.width);
-  m.height = PictureSize(r, "height", m.height);
-  m.frames = r.Get("frames", m.frames);
-  const int rows = (m.count + Modes::kColumns - 1) / Modes::kColumns;
-  if (rows * m.height > PicturesConfig::kMaxCompositeWidth)  // only with a count given (12: 3 rows fit)
-    r["count"].Fail("the composite picture would be too tall",
-                    std::to_string(rows) + " rows x " + std::to_string(m.height) + " px",
-                    "rows of " + std::to_string(Modes::kColumns) + " modes x height <= " +
-                        std::to_string(PicturesConfig::kMaxCompositeWidth) + " px");
-  return m;
-}
-
-PicturesConfig LoadPictures(const YamlReader& r) {
-  r.ExpectMap({"plots", "paraview", "paraview_step", "hdf5", "timelapse", "frames", "modes"});
-  PicturesConfig c;
-  c.plots = r.Get("plots", c.plots);
-  c.hdf5 = r.Get("hdf5", c.hdf5);
-  if (c.hdf5 && !io::Hdf5Available())
-    r["hdf5"].Fail("this scole-sim was built without HDF5", "true", "false, or a build with libhdf5-dev");
-  c.paraview = r.Get("paraview", c.paraview);
-  if (r.Has("paraview_step")) c.paraview_step = r["paraview_step"].Positive(true);
-  if (r.Has("timelapse")) c.timelapse = LoadTimelapse(r["timelapse"]);
-  if (r.Has("frames")) c.frames = LoadFrames(r["frames"]);
-  if (r.Has("modes")) c.modes = LoadModePictures(r["modes"]);
-  return c;
-}
-
-}  // namespace
-
-namespace {
-
-// A direction: x, y, z, -x, -y, -z or a non-zero vector; returned unit.
-Vec3 Direction(const YamlReader& r) {
-  if (r.node().IsScalar()) {
-    const std::string a = r.AsChoice({"x", "y", "z", "-x", "-y", "-z"});
-    const double sign = a[0] == '-' ? -1.0 : 1.0;
-    const char c = a.back();
-    return sign * (c == 'x' ? Vec3::UnitX() : c == 'y' ? Vec3::UnitY() : Vec3::UnitZ());
-  }
-  const Vec3 v = r.AsVec3();
-  if (v.norm() == 0) r.Fail("zero direction", "[0, 0, 0]", "a non-zero vector or x, y, z, -x, -y, -z");
-  return v.normalized();
-}
-
-// actuation: {schemes: [{name, type: shuttle|distributed|discrete, shuttle_actuators, actuators}]}
-ActuationConfig ReadActuation(const YamlReader& r, const Scenario& s) {
-  r.ExpectMap({"schemes"});
-  const YamlReader list = r["schemes"];
-  list.ExpectSequence();
-  if (list.size() == 0 || list.size() > 20) list.Fail("1 to 20 schemes", std::to_string(list.size()));
-  ActuationConfig a;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const YamlReader e = list.At(i);
-    e.ExpectMap({"name", "type", "shuttle_actuators", "actuators"});
-    maneuver::SchemeSpec sc;
-    sc.name = e["name"].AsString();
-    for (const auto& prev : a.schemes)
-      if (prev.name == sc.name) e["name"].Fail("duplicate scheme name", sc.name, "a name used once");
-    const std::string t = e["type"].AsChoice({"shuttle", "distributed", "discrete"});
-    sc.type = t == "shuttle"       ? maneuver::SchemeSpec::Type::kShuttle
-              : t == "distributed" ? maneuver::SchemeSpec::Type::kDistributed
-                                   : maneuver::SchemeSpec::Type::kDiscrete;
-    if (sc.type != maneuver::SchemeSpec::Type::kDiscrete) {
-      for (const char* k : {"shuttle_actuators", "actuators"})
-        if (e.Has(k)) e[k].Fail("only for type: discrete", "", "remove the key");
-    } else {
-      using A = maneuver::Actuator;
-      if (e.Get("shuttle_actuators", false))  // three forces at O and three moments on the body
-        for (int k = 0; k < 6; ++k)
-          sc.actuators.push_back({std::string(k < 3 ? "shuttle_f" : "shuttle_m") + "xyz"[k % 3],
-                                  k < 3 ? A::Kind::kForce : A::Kind::kMoment, Vec3::Zero(), Vec3::Unit(k % 3)});
-      if (e.Has("actuators")) {
-        const YamlReader al = e["actuators"];
-        al.ExpectSequence();
-        for (std::size_t j = 0; j < al.size(); ++j) {
-          const YamlReader u = al.At(j);
-          u.ExpectMap({"name", "point", "force", "moment"});
-          A act;
-          if (u.Has("force") == u.Has("moment")) u.Fail("an actuator has either 'force' or 'moment'", "", "force: DIRECTION at a point, or moment: AXIS");
-          act.kind = u.Has("force") ? A::Kind::kForce : A::Kind::kMoment;
-          act.direction = Direction(u[u.Has("force") ? "force" : "moment"]);
-          if (act.kind == A::Kind::kForce) {
-            const std::string p = u["point"].AsString();
-            const model::PointSpec* ps = s.model.FindPoint(p);
-            if (!ps) u["point"].Fail("unknown point", p, "a name under the model's 'points'");
-            act.point = ps->x;
-          } else if (u.Has("point")) {
-            u["point"].Fail("a moment acts on the reference body as a whole", "", "remove 'point'");
-          }
-          act.name = u.Get("name", sc.name + "_" + std::to_string(j));
-          sc.actuators.push_back(act);
-        }
-      }
-      if (sc.actuators.empty()) e.Fail("a discrete scheme needs actuators", "", "shuttle_actuators: true and/or actuators: [...]");
-      // The commands must be able to produce any force and moment the maneuver needs (the
-      // resultant of a force d at p is [d; p x d], of a moment [0; d]).
-      Eigen::MatrixXd C(6, sc.actuators.size());
-      for (std::size_t j = 0; j < sc.actuators.size(); ++j) {
-        const auto& act = sc.actuators[j];
-        if (act.kind == maneuver::Actuator::Kind::kForce)
-          C.col(j) << act.direction, act.point.cross(act.direction);
-        else
-          C.col(j) << Vec3::Zero(), act.direction;
-      }
-      const Eigen::FullPivLU<Eigen::MatrixXd> lu(C);
-      if (lu.rank() < 6)
-        (e.Has("actuators") ? e["actuators"] : e)
-            .Fail("the actuators cannot produce every force and moment the maneuver needs",
-                  "rank " + std::to_string(lu.rank()) + " of 6",
-                  "forces and moments whose resultants span all six directions (e.g. shuttle_actuators: true)");
-    }
-    if (sc.type != maneuver::SchemeSpec::Type::kShuttle && s.environment.type != EnvironmentType::kSpace)
-      e["type"].Fail(std::string("forces on the appendage are built for free space (in ") +
-                         ToString(s.environment.type) + " the maneuver's moment acts on the body)",
-                     t, "shuttle, or environment.type: space");
-    a.schemes.push_back(sc);
-  }
-  if (s.maneuver.type == ManeuverConfig::Type::kNone) r.Fail("actuation schemes need a maneuver");
-  return a;
-}
-
-}  // namespace
-
-Scenario LoadScenario(const std::string& path, const std::vector<io::ConfigOverride>& overrides, BuildCache* cache) {
-  const YamlReader root = YamlReader::Load(path, overrides);
-  root.ExpectMap({"model", "environment", "modes", "reference", "simulation", "maneuver", "actuation", "output"});
-  Scenario s;
-  s.file = path;
-  const YamlReader mr = root["model"];
-  s.model_file = io::detail::Resolve(path, mr.AsString());
+void ReadModel(const ConfigNode& mr, Scenario& s, BuildCache* cache) {
+  s.model_file = io::ResolvePath(s.file, mr.AsString());
   try {
     // With a cache: parsed once per model file text (a sweep's cases name the same file).
     std::ifstream in(s.model_file, std::ios::binary);
@@ -300,213 +273,189 @@ Scenario LoadScenario(const std::string& path, const std::vector<io::ConfigOverr
       mr.Fail(std::string("cannot load the model: ") + e.what(), mr.AsString(), "a path relative to the scenario file");
     throw;
   }
+}
 
-  const YamlReader env = root["environment"];
-  env.ExpectMap({"type", "gravity", "altitude", "eccentricity", "attitude"});
-  const std::string type = env["type"].AsChoice({"space", "orbit", "laboratory"});
-  s.environment.type = type == "space" ? EnvironmentType::kSpace
-                       : type == "orbit" ? EnvironmentType::kOrbit
-                                         : EnvironmentType::kLaboratory;
-  s.environment.gravity = 0;
-  if (s.environment.type == EnvironmentType::kLaboratory) {
-    s.environment.gravity = s.model.units.standard_gravity;
-    if (env.Has("gravity")) {
-      const YamlReader g = env["gravity"];
-      if (g.node().IsScalar() && g.node().Scalar() == "standard")
-        s.environment.gravity = s.model.units.standard_gravity;
-      else
-        s.environment.gravity = g.Positive();
-    }
-    if (!s.model.suspension)
-      env["type"].Fail("the laboratory environment needs a model with a 'suspension' section", type,
-                       "space, or a model with a suspension");
-  } else if (env.Has("gravity")) {
-    env["gravity"].Fail("gravity is only used in the laboratory environment", "", "remove the key");
-  }
-  if (s.environment.type == EnvironmentType::kOrbit) {
-    s.environment.altitude = env["altitude"].Positive();
-    if (env.Has("eccentricity")) s.environment.eccentricity = env["eccentricity"].Positive(true);
-    if (s.environment.eccentricity >= 1)
-      env["eccentricity"].Fail("not a closed orbit", std::to_string(s.environment.eccentricity), "0 <= e < 1");
-    if (env.Has("attitude")) s.environment.attitude = env["attitude"].AsChoice({"lvlh", "inertial"});
-  } else {
-    for (const char* k : {"altitude", "eccentricity", "attitude"})
-      if (env.Has(k)) env[k].Fail("only used in the orbit environment", "", "remove the key, or type: orbit");
-  }
+void ReadEnvironment(const ConfigNode& env, Scenario& s, BuildCache*) {
+  EnvironmentConfig& e = s.environment;
+  YamlReadArchive::Read(env, e);
+  if (InLaboratory(s) && !s.model.suspension)
+    env["type"].Fail("the laboratory environment needs a model with a 'suspension' section", NameOf(e.type),
+                     "space, or a model with a suspension");
+  e.gravity = !InLaboratory(s) ? 0 : std::isnan(e.gravity) ? s.model.units.standard_gravity : e.gravity;
+}
 
-  if (root.Has("modes")) {
-    const YamlReader m = root["modes"];
-    m.ExpectMap({"count", "preload", "rigid_gravity", "rotation_coupling"});
-    s.modes.count = m.Get("count", s.modes.count);
-    if (s.modes.count < 1 || s.modes.count > 500)
-      m["count"].Fail("out of range", std::to_string(s.modes.count), "an integer from 1 to 500");
-    s.modes.preload = m.Get("preload", true);
-    s.modes.rigid_gravity = m.Get("rigid_gravity", true);
-    s.modes.rotation_coupling = m.Get("rotation_coupling", true);
-  }
-  if (root.Has("simulation")) {
-    const YamlReader r = root["simulation"];
-    r.ExpectMap({"equations", "modes", "stiffening", "duration", "output_step", "damping_ratio",
-                 "solver", "initial", "export_matrices_at", "cable_modes", "eigenvalues_at",
-                 "eigen_count"});
-    SimulationConfig c;
-    if (r.Has("equations")) {
-      const std::string e = r["equations"].AsChoice({"nonlinear", "first_order", "quasi_modal"});
-      c.equations = e == "nonlinear" ? SimulationConfig::Equations::kNonlinear
-                    : e == "first_order" ? SimulationConfig::Equations::kFirstOrder
-                                         : SimulationConfig::Equations::kQuasiModal;
-    }
-    c.modes = r.Get("modes", c.modes);
-    if (c.modes < 0 || c.modes > 2000) r["modes"].Fail("out of range", std::to_string(c.modes), "0 to 2000");
-    c.cable_modes = r.Get("cable_modes", c.cable_modes);
-    if (c.cable_modes < 0 || c.cable_modes > 500)
-      r["cable_modes"].Fail("out of range", std::to_string(c.cable_modes), "0 (every FE DOF) to 500");
-    if (r.Has("cable_modes") && s.environment.type != EnvironmentType::kLaboratory)
-      r["cable_modes"].Fail("only used in the laboratory environment", "", "remove the key");
-    if (r.Has("stiffening"))
-      c.consistent_stiffening = r["stiffening"].AsChoice({"consistent", "conventional"}) == "consistent";
-    if (r.Has("duration")) c.duration = r["duration"].Positive();
-    if (r.Has("output_step")) c.output_step = r["output_step"].Positive();
-    if (r.Has("damping_ratio")) c.damping_ratio = r["damping_ratio"].Positive(true);
-    if (c.damping_ratio >= 1) r["damping_ratio"].Fail("out of range", std::to_string(c.damping_ratio), "0 <= ratio < 1");
-    if (r.Has("solver")) {
-      const YamlReader v = r["solver"];
-      v.ExpectMap({"method", "rtol", "atol", "max_order"});
-      if (v.Has("method")) c.method = v["method"].AsChoice({"bdf", "adams"});
-      if (v.Has("rtol")) c.rtol = v["rtol"].Positive();
-      if (c.rtol >= 1) v["rtol"].Fail("out of range", std::to_string(c.rtol), "0 < rtol < 1");
-      if (v.Has("atol")) c.atol = v["atol"].Positive();
-      c.max_order = v.Get("max_order", 0);
-      if (c.max_order < 0 || c.max_order > 12) v["max_order"].Fail("out of range", std::to_string(c.max_order), "0 (default) to 12");
-    }
-    if (r.Has("initial")) {
-      const YamlReader v = r["initial"];
-      v.ExpectMap({"angular_velocity", "mode_amplitude"});
-      if (v.Has("angular_velocity")) c.initial_angular_velocity = v["angular_velocity"].AsVec3();
-      if (v.Has("mode_amplitude")) c.initial_mode_amplitude = v["mode_amplitude"].AsDouble();
-    }
-    if (r.Has("export_matrices_at")) {
-      const YamlReader ex = r["export_matrices_at"];
-      ex.ExpectSequence();
-      for (std::size_t i = 0; i < ex.size(); ++i) {
-        c.export_times.push_back(ex.At(i).Positive(true));
-        if (c.export_times.size() > 100) ex.Fail("too many export times", std::to_string(ex.size()), "at most 100");
-      }
-    }
-    if (r.Has("eigenvalues_at")) {
-      const YamlReader ev = r["eigenvalues_at"];
-      ev.ExpectSequence();
-      for (std::size_t i = 0; i < ev.size(); ++i) c.eigen_times.push_back(ev.At(i).Positive(true));
-      if (c.eigen_times.size() > 200) ev.Fail("too many times", std::to_string(ev.size()), "at most 200");
-      if (c.equations == SimulationConfig::Equations::kNonlinear && s.environment.type == EnvironmentType::kSpace)
-        ev.Fail("eigenvalues are those of the first-order equations", "",
-                "equations: first_order or quasi_modal (in orbit and the laboratory: linearised from the nonlinear ones)");
-    }
-    c.eigen_count = r.Get("eigen_count", c.eigen_count);
-    if (c.eigen_count < 1 || c.eigen_count > 500)
-      r["eigen_count"].Fail("out of range", std::to_string(c.eigen_count), "1 to 500");
-    if (s.environment.type != EnvironmentType::kSpace && c.consistent_stiffening)
-      r["stiffening"].Fail(std::string("consistent stiffening is built for the free-space first-order equations; in ") +
-                               ToString(s.environment.type) +
-                               " the equations come from the nonlinear ones, whose appendage is linear"
-                               " (the laboratory keeps the preload of the hanging state)",
-                           "consistent", "conventional, or environment.type: space");
-    if (s.environment.type != EnvironmentType::kSpace && c.equations == SimulationConfig::Equations::kQuasiModal)
-      (r.Has("equations") ? r["equations"] : r)
-          .Fail(std::string("the quasi-modal form runs in free space (in ") + ToString(s.environment.type) +
-                    ", first_order integrates the linearised equations in the reduced coordinates of "
-                    "simulation.modes and cable_modes)",
-                ToString(c.equations), "equations: nonlinear or first_order, or environment.type: space");
+void ReadModes(const ConfigNode& m, Scenario& s, BuildCache*) { YamlReadArchive::Read(m, s.modes); }
 
-    s.simulation = c;
+void ReadReference(const ConfigNode& r, Scenario& s, BuildCache*) {
+  s.reference_file = io::ResolvePath(s.file, r.AsString());
+  try {
+    s.reference = LoadReference(s.reference_file, s.model, r);
+  } catch (const InputError& e) {
+    if (e.where().line == 0 && e.key().empty())
+      r.Fail(std::string("cannot load the reference values: ") + e.what(), r.AsString(),
+             "a path relative to the scenario file");
+    throw;
   }
-  if (root.Has("maneuver")) {
-    const YamlReader r = root["maneuver"];
-    r.ExpectMap({"type", "motion", "axis", "angle_deg", "distance", "max_moment", "max_force", "actuator_rate",
-                 "sample_period", "duration", "about", "table"});
-    ManeuverConfig& m = s.maneuver;
-    if (r.Has("motion")) m.translation = r["motion"].AsChoice({"rotation", "translation"}) == "translation";
-    const std::string t = r["type"].AsChoice({"none", "bang_bang", "cycloid", "table"});
-    m.type = t == "none"        ? ManeuverConfig::Type::kNone
-             : t == "bang_bang" ? ManeuverConfig::Type::kBangBang
-             : t == "cycloid"   ? ManeuverConfig::Type::kCycloid
-                                : ManeuverConfig::Type::kTable;
-    if (m.type != ManeuverConfig::Type::kNone) {
-      m.axis = Direction(r["axis"]);
-      constexpr double kDeg = 3.14159265358979323846 / 180;
-      if (m.translation && m.type == ManeuverConfig::Type::kTable)
-        r["type"].Fail("a translation is bang_bang or cycloid", "table", "bang_bang or cycloid");
-      if (m.translation) {  // Eq. 61: the same profiles in distance and force
-        m.angle = r["distance"].AsDouble();
-        if (m.angle == 0) r["distance"].Fail("zero distance", "0", "a non-zero distance");
-        for (const char* k : {"angle_deg", "max_moment"})
-          if (r.Has(k)) r[k].Fail("a translation has distance and max_force", "", "distance, max_force");
-      } else if (r.Has("distance") || r.Has("max_force")) {
-        r[r.Has("distance") ? "distance" : "max_force"].Fail("only for motion: translation", "", "angle_deg, max_moment");
-      }
-      if (m.translation) {
-      } else if (m.type == ManeuverConfig::Type::kTable) {
-        // Rows [time s, angle deg], times strictly increasing.
-        const YamlReader tab = r["table"];
-        tab.ExpectSequence();
-        if (tab.size() < 2) tab.Fail("a table needs at least two rows", std::to_string(tab.size()), "rows [time, angle_deg]");
-        for (std::size_t i = 0; i < tab.size(); ++i) {
-          const YamlReader row = tab.At(i);
-          row.ExpectSequence();
-          if (row.size() != 2) row.Fail("a row is [time, angle_deg]", std::to_string(row.size()) + " numbers", "2 numbers");
-          const double ti = row.At(0).Positive(true);
-          if (!m.table_time.empty() && ti <= m.table_time.back())
-            row.At(0).Fail("times must increase strictly", std::to_string(ti), "a time after " + std::to_string(m.table_time.back()));
-          m.table_time.push_back(ti);
-          m.table_angle.push_back(row.At(1).AsDouble() * kDeg);
-        }
-        m.angle = m.table_angle.back() - m.table_angle.front();
-      } else {
-        m.angle = r["angle_deg"].AsDouble() * kDeg;
-        if (m.angle == 0) r["angle_deg"].Fail("zero angle", "0", "a non-zero angle");
-      }
-      if (m.type == ManeuverConfig::Type::kTable) {
-      } else if (m.type == ManeuverConfig::Type::kBangBang) {
-        m.max_moment = r[m.translation ? "max_force" : "max_moment"].Positive();
-        if (r.Has("actuator_rate")) m.actuator_rate = r["actuator_rate"].Positive(true);
-        if (r.Has("sample_period")) m.sample_period = r["sample_period"].Positive();
-      } else {
-        m.duration = r["duration"].Positive();
-      }
-      m.about = r.Get("about", std::string("center_of_mass"));
-      if (s.environment.type == EnvironmentType::kLaboratory &&
-          (!s.model.suspension || m.about != s.model.suspension->joint.point))
-        (r.Has("about") ? r["about"] : r).Fail("in the laboratory the maneuver turns the article about the joint",
-                                               m.about, s.model.suspension ? s.model.suspension->joint.point : "the joint");
-      if (m.about != "center_of_mass" && !s.model.FindPoint(m.about))
-        r["about"].Fail("unknown point", m.about, "center_of_mass or a name under the model's 'points'");
-    }
-    if (r.Has("sample_period") && m.type != ManeuverConfig::Type::kBangBang)
-      r["sample_period"].Fail("discrete-time switching is a bang-bang option", "", "type: bang_bang");
-    if (m.translation && s.environment.type != EnvironmentType::kSpace)
-      r["motion"].Fail("translations are built for free space (the hanging article only turns about its joint)",
-                       "translation", "rotation, or environment.type: space");
-    if (m.translation && s.simulation && s.simulation->equations == SimulationConfig::Equations::kNonlinear)
-      r["motion"].Fail("translations run with the first-order equations", "translation",
-                       "simulation.equations: first_order or quasi_modal");
-    if (!s.simulation) r.Fail("a maneuver needs a 'simulation' section");
+}
+
+/// What the simulation section cannot say alone: the equations the environment allows.
+void CheckSimulation(const ConfigNode& r, const SimulationConfig& c, EnvironmentType env) {
+  using E = SimulationConfig::Equations;
+  const std::string where = ToString(env);
+  if (r.Has("eigenvalues_at") && c.equations == E::kNonlinear && env == EnvironmentType::kSpace)
+    r["eigenvalues_at"].Fail("eigenvalues are those of the first-order equations", "",
+                             "equations: first_order or quasi_modal (in orbit and the laboratory: linearised "
+                             "from the nonlinear ones)");
+  if (env != EnvironmentType::kSpace && c.consistent_stiffening)
+    r["stiffening"].Fail("consistent stiffening is built for the free-space first-order equations; in " + where +
+                             " the equations come from the nonlinear ones, whose appendage is linear"
+                             " (the laboratory keeps the preload of the hanging state)",
+                         "consistent", "conventional, or environment.type: space");
+  if (env != EnvironmentType::kSpace && c.equations == E::kQuasiModal)
+    FailAt(r, "equations",
+           "the quasi-modal form runs in free space (in " + where +
+               ", first_order integrates the linearised equations in the reduced coordinates of "
+               "simulation.modes and cable_modes)",
+           ToString(c.equations), "equations: nonlinear or first_order, or environment.type: space");
+}
+
+void ReadSimulation(const ConfigNode& r, Scenario& s, BuildCache*) {
+  SimulationConfig c;
+  SimulationKeys keys{c, InLaboratory(s)};
+  YamlReadArchive::Read(r, keys);
+  CheckSimulation(r, c, s.environment.type);
+  s.simulation = c;
+}
+
+/// What the maneuver section cannot say alone: the point, the environment, the equations.
+void CheckManeuver(const ConfigNode& r, const Scenario& s) {
+  const ManeuverConfig& m = s.maneuver;
+  if (m.type != ManeuverConfig::Type::kNone) {
+    const auto& susp = s.model.suspension;
+    if (InLaboratory(s) && (!susp || m.about != susp->joint.point))
+      FailAt(r, "about", "in the laboratory the maneuver turns the article about the joint", m.about,
+             susp ? susp->joint.point : "the joint");
+    if (m.about != "center_of_mass" && !s.model.FindPoint(m.about))
+      r["about"].Fail("unknown point", m.about, "center_of_mass or a name under the model's 'points'");
   }
-  if (root.Has("actuation")) s.actuation = ReadActuation(root["actuation"], s);
-  if (root.Has("reference")) {
-    const YamlReader r = root["reference"];
-    const std::string ref_file = io::detail::Resolve(path, r.AsString());
-    s.reference_file = ref_file;
-    try {
-      s.reference = LoadReference(ref_file, s.model, r);
-    } catch (const InputError& e) {
-      if (e.where().line == 0 && e.key().empty())
-        r.Fail(std::string("cannot load the reference values: ") + e.what(), r.AsString(),
-               "a path relative to the scenario file");
-      throw;
-    }
-  }
-  if (root.Has("output")) s.pictures = LoadPictures(root["output"]);
+  if (m.translation && s.environment.type != EnvironmentType::kSpace)
+    r["motion"].Fail("translations are built for free space (the hanging article only turns about its joint)",
+                     "translation", "rotation, or environment.type: space");
+  if (m.translation && s.simulation && s.simulation->equations == SimulationConfig::Equations::kNonlinear)
+    r["motion"].Fail("translations run with the first-order equations", "translation",
+                     "simulation.equations: first_order or quasi_modal");
+  if (!s.simulation) r.Fail("a maneuver needs a 'simulation' section");
+}
+
+void ReadManeuver(const ConfigNode& r, Scenario& s, BuildCache*) {
+  YamlReadArchive::Read(r, s.maneuver);
+  CheckManeuver(r, s);
+}
+
+void ReadActuation(const ConfigNode& r, Scenario& s, BuildCache*) {
+  ActuationKeys keys;
+  YamlReadArchive::Read(r, keys);
+  const ConfigNode list = r["schemes"];
+  for (std::size_t i = 0; i < keys.schemes.size(); ++i)
+    s.actuation.schemes.push_back(ToScheme(list.At(i), keys.schemes[i], s));
+  if (s.maneuver.type == ManeuverConfig::Type::kNone) r.Fail("actuation schemes need a maneuver");
+}
+
+void ReadOutput(const ConfigNode& r, Scenario& s, BuildCache*) {
+  PicturesConfig p;
+  YamlReadArchive::Read(r, p);
+  s.pictures = p;
+}
+
+// --- the sections: print -------------------------------------------------------------------
+
+std::string AbsolutePath(const std::string& p) { return std::filesystem::absolute(p).lexically_normal().string(); }
+
+void PrintModel(const Scenario& s, YamlWriteArchive& a) {
+  std::string path = AbsolutePath(s.model_file);
+  a.Visit(Key("model", &path));
+}
+
+void PrintEnvironment(const Scenario& s, YamlWriteArchive& a) {
+  EnvironmentConfig e = s.environment;
+  if (e.gravity == s.model.units.standard_gravity) e.gravity = std::nan("");  // "standard"
+  a.Visit(Key("environment", &e));
+}
+
+void PrintModes(const Scenario& s, YamlWriteArchive& a) {
+  ModesConfig m = s.modes;
+  a.Visit(Key("modes", &m));
+}
+
+void PrintReference(const Scenario& s, YamlWriteArchive& a) {
+  if (!s.reference) return;
+  std::string path = AbsolutePath(s.reference_file);
+  a.Visit(Key("reference", &path));
+}
+
+void PrintSimulation(const Scenario& s, YamlWriteArchive& a) {
+  if (!s.simulation) return;
+  SimulationConfig c = *s.simulation;
+  SimulationKeys keys{c, InLaboratory(s)};
+  a.Visit(Key("simulation", &keys));
+}
+
+void PrintManeuver(const Scenario& s, YamlWriteArchive& a) {
+  ManeuverConfig m = s.maneuver;
+  a.Visit(Key("maneuver", &m), s.simulation.has_value());  // a maneuver needs a simulation section
+}
+
+void PrintActuation(const Scenario& s, YamlWriteArchive& a) {
+  ActuationKeys keys;
+  for (const maneuver::SchemeSpec& sc : s.actuation.schemes) keys.schemes.push_back(ToKeys(sc, s.model));
+  a.Visit(Key("actuation", &keys), !keys.schemes.empty());
+}
+
+void PrintOutput(const Scenario& s, YamlWriteArchive& a) {
+  if (!s.pictures) return;
+  PicturesConfig p = *s.pictures;
+  a.Visit(Key("output", &p));
+}
+
+/// A top-level key: whether it must be given, how it is read (from its node) and printed.
+struct Section {
+  const char* key;
+  bool required;
+  void (*read)(const ConfigNode& node, Scenario& s, BuildCache* cache);
+  void (*print)(const Scenario& s, YamlWriteArchive& a);
+};
+
+// In the order read (each may use the ones before it) and printed.
+constexpr Section kSections[] = {
+    {"model", true, ReadModel, PrintModel},
+    {"environment", true, ReadEnvironment, PrintEnvironment},
+    {"modes", false, ReadModes, PrintModes},
+    {"reference", false, ReadReference, PrintReference},
+    {"simulation", false, ReadSimulation, PrintSimulation},
+    {"maneuver", false, ReadManeuver, PrintManeuver},
+    {"actuation", false, ReadActuation, PrintActuation},
+    {"output", false, ReadOutput, PrintOutput},
+};
+
+}  // namespace
+
+Scenario LoadScenario(const std::string& path, const std::vector<io::ConfigOverride>& overrides, BuildCache* cache) {
+  const ConfigNode root = ConfigNode::Load(path, overrides);
+  std::vector<std::string> keys;
+  for (const Section& section : kSections) keys.push_back(section.key);
+  root.ExpectMap(keys);
+  Scenario s;
+  s.file = path;
+  for (const Section& section : kSections)
+    if (section.required || root.Has(section.key)) section.read(root[section.key], s, cache);
   return s;
+}
+
+std::string PrintScenario(const Scenario& s) {
+  YamlWriteArchive a(0);
+  a.Comment("scole-sim: the resolved scenario of " + AbsolutePath(s.file) + " (defaults filled in)");
+  for (const Section& section : kSections) section.print(s, a);
+  return a.text();
 }
 
 }  // namespace scole::sim

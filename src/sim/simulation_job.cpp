@@ -51,9 +51,9 @@ SimulationJobResult Job::Summarise() {
   js["integration_time_s"] = wall - setup;
   js["end_time"] = t_end;
   js["stiffening"] = c.consistent_stiffening ? "consistent" : "conventional";
-  js["solver"]["method"] = c.method;
-  js["solver"]["rtol"] = c.rtol;
-  js["solver"]["atol"] = c.atol;
+  js["solver"]["method"] = NameOf(c.solver.method);
+  js["solver"]["rtol"] = c.solver.rtol;
+  js["solver"]["atol"] = c.solver.atol;
   // Per scheme: final and peak vibration energy, actuator peaks (discrete schemes).
   for (std::size_t k = 0; k < schemes.size(); ++k) {
     const SchemeRecord& R = rec[k];

@@ -3,14 +3,14 @@
 #include <cstdint>
 #include <random>
 
-#include "io/yaml_reader.hpp"
 #include "scole/core/shortest_text.hpp"
+#include "scole/io/config_node.hpp"
 #include "scole/sweep/sweep_spec.hpp"
 
 namespace scole::sweep {
 
 using io::ConfigOverride;
-using io::detail::YamlReader;
+using io::ConfigNode;
 
 namespace {
 
@@ -25,16 +25,8 @@ struct Parameter {
   bool uniform = false;
 };
 
-
-/// The YAML text of a value node (flow style: 20, nonlinear, [0, 1, 0]).
-std::string YamlText(const YAML::Node& n) {
-  YAML::Emitter e;
-  e << YAML::Flow << n;
-  return e.c_str();
-}
-
 /// Checks a key path's syntax (as --set does); the value is checked when the case runs.
-std::string KeyPath(const YamlReader& r) {
+std::string KeyPath(const ConfigNode& r) {
   const std::string key = r.AsString();
   try {
     io::ParseSetArgument(key + "=0");
@@ -44,12 +36,12 @@ std::string KeyPath(const YamlReader& r) {
   return key;
 }
 
-ConfigOverride Override(const std::string& key, const YamlReader& value) {
-  if (value.node().IsNull()) value.Fail("missing value", "", "a YAML value");
-  return {key, YamlText(value.node()), value.where()};
+ConfigOverride Override(const std::string& key, const ConfigNode& value) {
+  if (value.IsNull()) value.Fail("missing value", "", "a YAML value");
+  return {key, value.FlowText(), value.where()};
 }
 
-Parameter ReadParameter(const YamlReader& r) {
+Parameter ReadParameter(const ConfigNode& r) {
   r.ExpectMap({"key", "values", "uniform"});
   Parameter p;
   p.key = KeyPath(r["key"]);
@@ -57,13 +49,13 @@ Parameter ReadParameter(const YamlReader& r) {
     r.Fail("a parameter has either 'values' (a grid axis) or 'uniform' (random draws)", "",
            "values: [a, b, ...] or uniform: [lo, hi]");
   if (r.Has("values")) {
-    const YamlReader v = r["values"];
+    const ConfigNode v = r["values"];
     v.ExpectSequence();
     if (v.size() == 0) v.Fail("no values", "[]", "one or more values");
     for (std::size_t i = 0; i < v.size(); ++i) p.values.push_back(Override(p.key, v.At(i)));
     return p;
   }
-  const YamlReader u = r["uniform"];
+  const ConfigNode u = r["uniform"];
   u.ExpectSequence();
   if (u.size() != 2) u.Fail("expected [lo, hi]", std::to_string(u.size()) + " numbers", "[lo, hi]");
   p.uniform = true;
@@ -90,7 +82,7 @@ void AddColumn(SweepSpec& s, const std::string& key) {
 /// The grid (Cartesian product of the listed values, the first parameter varying slowest),
 /// times `samples` draws of the uniform parameters at each grid point.
 void ExpandGrid(SweepSpec& s, const std::vector<Parameter>& params, int samples, std::uint64_t seed,
-                const YamlReader& where) {
+                const ConfigNode& where) {
   std::size_t grid = 1;
   for (const auto& p : params)
     if (!p.uniform) grid *= p.values.size();
@@ -117,10 +109,10 @@ void ExpandGrid(SweepSpec& s, const std::vector<Parameter>& params, int samples,
   }
 }
 
-void ReadCases(SweepSpec& s, const YamlReader& r) {
+void ReadCases(SweepSpec& s, const ConfigNode& r) {
   r.ExpectSequence();
   for (std::size_t i = 0; i < r.size(); ++i) {
-    const YamlReader c = r.At(i);
+    const ConfigNode c = r.At(i);
     if (!c.IsMap()) c.Fail("a case is a map of key paths to values", "", "{maneuver.max_moment: 20, ...}");
     SweepCase sc;
     sc.id = static_cast<int>(s.cases.size());
@@ -152,24 +144,22 @@ std::string CaseDirName(int id) {
 }
 
 SweepSpec LoadSweep(const std::string& path) {
-  const YamlReader root = YamlReader::Load(path);
+  const ConfigNode root = ConfigNode::Load(path);
   root.ExpectMap({"base", "parameters", "samples", "seed", "cases", "report"});
   SweepSpec s;
   s.file = path;
-  const YamlReader base = root["base"];
-  s.base = io::detail::Resolve(path, base.AsString());
-  YAML::Node base_tree;
+  const ConfigNode base = root["base"];
+  s.base = io::ResolvePath(path, base.AsString());
   try {
-    base_tree = io::detail::LoadYamlFile(s.base);
+    s.pictures = ConfigNode::Load(s.base).Has("output");
   } catch (const InputError& e) {
     base.Fail(std::string("cannot read the base scenario: ") + e.what(), base.AsString(),
               "a scenario file, relative to the sweep file");
   }
-  s.pictures = base_tree.IsMap() && base_tree["output"];
 
   std::vector<Parameter> params;
   if (root.Has("parameters")) {
-    const YamlReader p = root["parameters"];
+    const ConfigNode p = root["parameters"];
     p.ExpectSequence();
     for (std::size_t i = 0; i < p.size(); ++i) {
       params.push_back(ReadParameter(p.At(i)));
@@ -199,12 +189,12 @@ SweepSpec LoadSweep(const std::string& path) {
   if (s.cases.empty()) root.Fail("no cases", "", "'parameters' and/or 'cases'");
 
   if (root.Has("report")) {
-    const YamlReader r = root["report"];
+    const ConfigNode r = root["report"];
     r.ExpectSequence();
     for (std::size_t i = 0; i < r.size(); ++i) s.report.push_back(KeyPath(r.At(i)));
   }
   for (const auto& c : s.cases)
-    for (const auto& o : c.overrides) s.pictures = s.pictures || io::detail::IsAtOrBelow(o.key, "output");
+    for (const auto& o : c.overrides) s.pictures = s.pictures || io::IsAtOrBelow(o.key, "output");
   return s;
 }
 

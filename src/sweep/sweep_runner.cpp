@@ -7,8 +7,6 @@
 // time (docs/config.md, "Sweeps").
 #include "scole/sweep/sweep_runner.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <exception>
@@ -19,6 +17,8 @@
 #include <random>
 #include <sstream>
 #include <thread>
+
+#include "scole/io/config_node.hpp"
 
 namespace scole::sweep {
 
@@ -34,42 +34,8 @@ std::optional<std::string> ReadFile(const fs::path& p) {
   return ss.str();
 }
 
-/// The value at `key` (a.b[2]) of a parsed summary.json, as text; empty when absent.
-std::string ValueAt(YAML::Node node, const std::string& key) {
-  std::size_t i = 0;
-  while (i < key.size() && node) {
-    if (key[i] == '.') ++i;
-    if (key[i] == '[') {
-      const std::size_t close = key.find(']', i);
-      const std::size_t index = std::stoul(key.substr(i + 1, close - i - 1));
-      if (!node.IsSequence() || index >= node.size()) return "";
-      node.reset(node[index]);
-      i = close + 1;
-      continue;
-    }
-    const std::size_t end = key.find_first_of(".[", i);
-    const std::string name = key.substr(i, end == std::string::npos ? std::string::npos : end - i);
-    if (!node.IsMap() || !node[name]) return "";
-    node.reset(node[name]);
-    i = end == std::string::npos ? key.size() : end;
-  }
-  if (!node || node.IsNull()) return "";
-  if (node.IsScalar()) return node.Scalar();
-  YAML::Emitter e;
-  e << YAML::Flow << node;
-  return e.c_str();
-}
-
 std::vector<std::string> ReportValues(const std::string& summary_json, const std::vector<std::string>& keys) {
-  std::vector<std::string> v;
-  YAML::Node root;
-  try {
-    root = YAML::Load(summary_json);  // JSON is YAML
-  } catch (const YAML::Exception&) {
-    return std::vector<std::string>(keys.size());
-  }
-  for (const auto& k : keys) v.push_back(ValueAt(root, k));
-  return v;
+  return io::ValuesAt(summary_json, keys);  // JSON is YAML
 }
 
 /// --resume: the case finished before with the same resolved config (and wrote results.h5 if

@@ -1,4 +1,4 @@
-# tests/io: strict YAML reading (io::LoadModel, InputError messages) and the results writers
+# tests/io: strict YAML reading (io::LoadModel, the config archives, InputError messages) and the results writers
 # (io::Json, io::AtomicOutputs), rigid parts from URDF. Suites are named io_* so that
 # `ctest -R io_` selects them.
 scole_test(io_model_file_test model_file_test.cpp)
@@ -10,3 +10,4 @@ if(SCOLE_HAVE_HDF5)
   target_link_libraries(io_hdf5_test PRIVATE HDF5::HDF5)
 endif()
 scole_test(io_config_override_test config_override_test.cpp)
+scole_test(io_yaml_archive_test yaml_archive_test.cpp)

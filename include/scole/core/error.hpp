@@ -22,10 +22,13 @@ class InputError : public std::runtime_error {
              std::string value = {}, std::string allowed = {});
   const SourceLocation& where() const { return where_; }
   const std::string& key() const { return key_; }
+  const std::string& message() const { return message_; }  ///< without location, key, value
+  const std::string& value() const { return value_; }      ///< the bad value as given, if any
+  const std::string& allowed() const { return allowed_; }  ///< what is allowed, if said
 
  private:
   SourceLocation where_;
-  std::string key_;
+  std::string key_, message_, value_, allowed_;
 };
 
 /// A numerical failure: solver flag, NaN, loss of definiteness. Carries the last good time

@@ -7,6 +7,8 @@
 #include <memory>
 #include <string>
 
+#include "scole/core/enum_names.hpp"
+#include "scole/core/name_value.hpp"
 #include "scole/core/types.hpp"
 
 namespace scole::integrate {
@@ -32,8 +34,12 @@ class OdeSystem {
 };
 
 enum class Method { kBdf, kAdams };
+/// The names of Method in config files ("bdf", "adams").
+constexpr std::array<EnumName<Method>, 2> EnumNameTable(Method) {
+  return {{{Method::kBdf, "bdf"}, {Method::kAdams, "adams"}}};
+}
 
-/// Options (the `solver` section of a scenario).
+/// Options (the `solver` section of a scenario: method, rtol, atol, max_order).
 struct CvodeOptions {
   Method method = Method::kBdf;  ///< BDF + dense Newton for stiff FE models; Adams + fixed point otherwise
   double rtol = 1e-8;
@@ -47,7 +53,17 @@ struct CvodeOptions {
   /// tolerances on smooth motion the default is (a tumble at rtol 1e-11: 25 times faster).
   int max_order = 0;
   bool stability_limit_detection = false;  ///< BDF: CVodeSetStabLimDet
-  /// Throws InputError naming the bad option.
+  /// The keys of a scenario's `solver` section (max_steps, max_step and the stability limit
+  /// detection are set by code, not by config files).
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit(SCOLE_NVP(method));
+    a.Visit(NameValue<double>{"rtol", &rtol, Form::kPositive});
+    a.Visit(NameValue<double>{"atol", &atol, Form::kPositive});
+    a.Visit(SCOLE_NVP(max_order));
+  }
+  /// Throws InputError whose key is the option's name (`rtol`; the config reader prefixes
+  /// the section's path and adds the file's line).
   void Validate() const;
 };
 

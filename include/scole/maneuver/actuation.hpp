@@ -19,9 +19,11 @@
 ///                 C: resultants of unit commands, b: the required resultant.
 /// All loads are linear in g = [a_O (3) | w' (3) | w x (w x S) (3) | w x (I w) (3)], body
 /// frame, so each scheme is a constant matrix, built once.
+#include <array>
 #include <string>
 #include <vector>
 
+#include "scole/core/enum_names.hpp"
 #include "scole/core/types.hpp"
 #include "scole/model/spacecraft.hpp"
 
@@ -43,7 +45,12 @@ struct SchemeSpec {
   enum class Type { kShuttle, kDistributed, kDiscrete } type = Type::kShuttle;
   std::vector<Actuator> actuators;  ///< discrete only
 };
-const char* ToString(SchemeSpec::Type t);
+/// The names of SchemeSpec::Type in config files.
+constexpr std::array<EnumName<SchemeSpec::Type>, 3> EnumNameTable(SchemeSpec::Type) {
+  using T = SchemeSpec::Type;
+  return {{{T::kShuttle, "shuttle"}, {T::kDistributed, "distributed"}, {T::kDiscrete, "discrete"}}};
+}
+const char* ToString(SchemeSpec::Type t);  ///< NameOf(t)
 
 /// The rigid maneuver at one instant, body frame: acceleration of O, angular velocity and
 /// acceleration.

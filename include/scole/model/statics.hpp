@@ -6,6 +6,7 @@
 /// sagged state").
 #include <vector>
 
+#include "scole/core/name_value.hpp"
 #include "scole/model/spacecraft.hpp"
 
 namespace scole::model {
@@ -31,6 +32,13 @@ struct LinearizationTerms {
   bool preload = true;            ///< geometric stiffness of the member axial forces
   bool rigid_gravity = true;      ///< beta-beta: gravity on the sagged structure as it rotates
   bool rotation_coupling = true;  ///< beta-q: the gravity vector turning in the body frame
+  /// The keys (a scenario's `modes` section: preload, rigid_gravity, rotation_coupling).
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit(SCOLE_NVP(preload));
+    a.Visit(SCOLE_NVP(rigid_gravity));
+    a.Visit(SCOLE_NVP(rotation_coupling));
+  }
 };
 
 /// Stiffness of small motions about the equilibrium, hybrid coordinates, symmetric.

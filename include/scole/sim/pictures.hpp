@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "scole/core/name_value.hpp"
 #include "scole/core/types.hpp"
 #include "scole/model/spacecraft.hpp"
 
@@ -64,11 +65,34 @@ struct PicturesConfig {
     Vec3 view = Vec3::UnitX();          ///< view direction (the paper's: along x0, from behind)
     Vec3 up = -Vec3::UnitZ();           ///< image's up direction (body frame)
     int width = 480, height = 640;      ///< one instant [px]
+    /// The keys (output.timelapse).
+    template <typename Archive>
+    void Serialize(Archive& a) {
+      a.Visit(Key("times", &times, {.form = Form::kNonNegative}));
+      a.Visit(Key("amplification", &amplification, {.form = Form::kNonNegative}));
+      a.Visit(Key("view", &view, {.form = Form::kViewDirection}));
+      a.Visit(Key("up", &up, {.form = Form::kViewDirection}));
+      a.Visit(SCOLE_NVP(width));
+      a.Visit(SCOLE_NVP(height));
+    }
+    /// Throws InputError (relative key): too many instants, sizes, up parallel to view,
+    /// a composite wider than kMaxCompositeWidth.
+    void Validate() const;
   } timelapse;
   struct Frames {
     std::vector<double> times;          ///< 3-D perspective frames at these instants; empty: none
     double amplification = 10;
     int width = 1024, height = 768;
+    /// The keys (output.frames).
+    template <typename Archive>
+    void Serialize(Archive& a) {
+      a.Visit(Key("times", &times, {.form = Form::kNonNegative}));
+      a.Visit(Key("amplification", &amplification, {.form = Form::kNonNegative}));
+      a.Visit(SCOLE_NVP(width));
+      a.Visit(SCOLE_NVP(height));
+    }
+    /// Throws InputError (relative key): too many instants, sizes.
+    void Validate() const;
   } frames;
   bool paraview = false;                ///< DIR/motion-<scheme>.pvd + .vtp files
   bool hdf5 = false;                    ///< DIR/results.h5 too, as --hdf5 (not a picture; needs an HDF5 build)
@@ -85,7 +109,35 @@ struct PicturesConfig {
     Vec3 up = -Vec3::UnitZ();           ///< as Timelapse::up
     int width = 480, height = 640;      ///< one mode [px]
     bool frames = false;                ///< also a perspective mode-<k>-3d.png (Frames' size)
+    /// The keys (output.modes).
+    template <typename Archive>
+    void Serialize(Archive& a) {
+      a.Visit(SCOLE_NVP(count));
+      a.Visit(Key("amplification", &amplification, {.form = Form::kPositive}));
+      a.Visit(Key("view", &view, {.form = Form::kViewDirection}));
+      a.Visit(Key("up", &up, {.form = Form::kViewDirection}));
+      a.Visit(SCOLE_NVP(width));
+      a.Visit(SCOLE_NVP(height));
+      a.Visit(SCOLE_NVP(frames));
+    }
+    /// Throws InputError (relative key): count, amplification above 1, sizes, up parallel
+    /// to view, a composite taller than kMaxCompositeWidth.
+    void Validate() const;
   } modes;
+
+  /// The keys of the `output` section.
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit(SCOLE_NVP(plots));
+    a.Visit(SCOLE_NVP(paraview));
+    a.Visit(Key("paraview_step", &paraview_step, {.form = Form::kNonNegative}));
+    a.Visit(SCOLE_NVP(hdf5));
+    a.Visit(SCOLE_NVP(timelapse));
+    a.Visit(SCOLE_NVP(frames));
+    a.Visit(SCOLE_NVP(modes));
+  }
+  /// Throws InputError (relative key) for hdf5: true in a build without HDF5.
+  void Validate() const;
 };
 
 /// A file of the run's results: name in the output directory, content (text or PNG bytes).

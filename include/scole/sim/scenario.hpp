@@ -2,26 +2,49 @@
 /// @file scenario.hpp
 /// A scenario: which model, which environment, which analyses (docs/config.md). Loaded
 /// strictly from YAML; every module's options are plain structs with defaults.
+#include <array>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "scole/core/enum_names.hpp"
+#include "scole/core/name_value.hpp"
 #include "scole/core/types.hpp"
+#include "scole/integrate/cvode_integrator.hpp"
 #include "scole/io/config_override.hpp"
 #include "scole/maneuver/actuation.hpp"
+#include "scole/maneuver/maneuver_config.hpp"
 #include "scole/model/model_spec.hpp"
+#include "scole/model/statics.hpp"
 #include "scole/sim/build_cache.hpp"
 #include "scole/sim/pictures.hpp"
 
 namespace scole::sim {
 
+/// Where the spacecraft is: free space, a point-mass Earth's orbit (Eq. 11), or hanging in
+/// the laboratory under gravity (Sec. VIII).
 enum class EnvironmentType { kSpace, kOrbit, kLaboratory };
-const char* ToString(EnvironmentType t);
+/// The names of EnvironmentType in config files.
+constexpr std::array<EnumName<EnvironmentType>, 3> EnumNameTable(EnvironmentType) {
+  using E = EnvironmentType;
+  return {{{E::kSpace, "space"}, {E::kOrbit, "orbit"}, {E::kLaboratory, "laboratory"}}};
+}
+const char* ToString(EnvironmentType t);  ///< NameOf(t)
 
+/// The initial attitude of an orbit (EnvironmentConfig::attitude).
+enum class OrbitAttitude { kLvlh, kInertial };
+/// The names of OrbitAttitude in config files.
+constexpr std::array<EnumName<OrbitAttitude>, 2> EnumNameTable(OrbitAttitude) {
+  return {{{OrbitAttitude::kLvlh, "lvlh"}, {OrbitAttitude::kInertial, "inertial"}}};
+}
+
+/// The `environment` section.
 struct EnvironmentConfig {
   EnvironmentType type = EnvironmentType::kSpace;
-  /// |g| in the model's units; NaN until resolved (then the unit system's standard gravity).
-  double gravity = 0;
+  /// |g| in the model's units: read as NaN for `standard` (the default) and resolved by
+  /// LoadScenario to the unit system's standard gravity (laboratory), 0 elsewhere.
+  double gravity = std::nan("");
   // Orbit (Eq. 11: point-mass Earth, GM of the model's unit system): perigee altitude above the
   // equatorial radius [length], eccentricity, and the initial attitude: "lvlh" (body axes on
   // the local vertical/local horizontal frame and turning with it, x0 along the velocity,
@@ -29,28 +52,38 @@ struct EnvironmentConfig {
   double altitude = 0;
   double eccentricity = 0;
   std::string attitude = "lvlh";
+
+  /// The keys: type; gravity (laboratory); altitude, eccentricity, attitude (orbit).
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit(Key("type", &type, {.required = true}));
+    const bool lab = type == EnvironmentType::kLaboratory, orbit = type == EnvironmentType::kOrbit;
+    a.Visit(Key("gravity", &gravity, {.form = Form::kPositiveOrStandard}), lab,
+            Misplaced{!lab, "gravity is only used in the laboratory environment", "remove the key"});
+    const Misplaced not_orbit{!orbit, "only used in the orbit environment", "remove the key, or type: orbit"};
+    a.Visit(Key("altitude", &altitude, {.form = Form::kPositive, .required = true}), orbit, not_orbit);
+    a.Visit(Key("eccentricity", &eccentricity, {.form = Form::kNonNegative}), orbit, not_orbit);
+    OrbitAttitude att = attitude == "inertial" ? OrbitAttitude::kInertial : OrbitAttitude::kLvlh;
+    a.Visit(Key("attitude", &att), orbit, not_orbit);
+    attitude = NameOf(att);
+  }
+  /// Throws InputError (relative key) for an open orbit.
+  void Validate() const;
 };
 
+/// The `modes` section: how many natural modes, and (laboratory) which linearisation terms.
 struct ModesConfig {
-  int count = 20;               ///< modes to compute, rigid ones included
-  bool preload = true;          ///< laboratory: member preload geometric stiffness
-  bool rigid_gravity = true;    ///< laboratory: gravity stiffness of the rigid rotations
-  bool rotation_coupling = true;  ///< laboratory: gravity vector turning in the body frame
-};
+  int count = 20;                   ///< modes to compute, rigid ones included
+  model::LinearizationTerms terms;  ///< laboratory: preload, rigid_gravity, rotation_coupling
 
-/// The maneuver (zero-order motion, Sec. VI/VIII): a rest-to-rest rotation about a body axis
-/// through a point, or a rest-to-rest translation along a body axis (Eq. 61).
-struct ManeuverConfig {
-  enum class Type { kNone, kBangBang, kCycloid, kTable } type = Type::kNone;
-  bool translation = false;   ///< motion: translation (axis = direction, angle = distance)
-  Vec3 axis = Vec3::UnitX();  ///< body axis (unit)
-  double angle = 0;           ///< [rad]; translation: distance [length]
-  double max_moment = 0;      ///< bang-bang [force length]; translation: max force [force]
-  double actuator_rate = 10;  ///< lambda of dM/dt = lambda (M_cmd - M) [1/s]; 0: ideal
-  double sample_period = 0;   ///< bang-bang discrete-time switching period [s]; 0: continuous
-  double duration = 0;        ///< cycloid [s]
-  std::vector<double> table_time, table_angle;  ///< table: knots [s], angles [rad]
-  std::string about = "center_of_mass";  ///< rotation point: center_of_mass or a point name
+  /// The keys: count, then the terms' keys (preload, rigid_gravity, rotation_coupling).
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit(SCOLE_NVP(count));
+    terms.Serialize(a);
+  }
+  /// Throws InputError (relative key) for a count outside 1..500.
+  void Validate() const;
 };
 
 /// Time integration of the equations of motion (free space; orbit and laboratory: nonlinear).
@@ -63,9 +96,7 @@ struct SimulationConfig {
   double output_step = 0.01; ///< [s]
   double damping_ratio = 0;  ///< modal damping of the appendage (nonlinear)
   int cable_modes = 8;       ///< laboratory, nonlinear: Craig-Bampton cable modes (0: every FE DOF)
-  std::string method = "bdf";
-  double rtol = 1e-8, atol = 1e-10;
-  int max_order = 0;
+  integrate::CvodeOptions solver;  ///< the `solver` subsection (method, rtol, atol, max_order)
   // Initial state (nonlinear): body angular velocity [rad/s] and a deformation in the lowest
   // clamped appendage mode (amplitude of the mass-normalised mode).
   Vec3 initial_angular_velocity = Vec3::Zero();
@@ -76,9 +107,51 @@ struct SimulationConfig {
   /// equations (Tables 5-6), and how many modes to report (lowest first, rigid ones included).
   std::vector<double> eigen_times;
   int eigen_count = 12;
+
+  /// The stiffening of the first-order equations as written (`stiffening:`).
+  enum class Stiffening { kConventional, kConsistent };
+
+  /// The keys, in the order printed; `cable_modes` only in the `laboratory`.
+  template <typename Archive>
+  void Serialize(Archive& a, bool laboratory) {
+    a.Visit(SCOLE_NVP(equations));
+    a.Visit(SCOLE_NVP(modes));
+    a.Visit(SCOLE_NVP(cable_modes), laboratory,
+            Misplaced{!laboratory, "only used in the laboratory environment", "remove the key"});
+    Stiffening stiffening = consistent_stiffening ? Stiffening::kConsistent : Stiffening::kConventional;
+    a.Visit(SCOLE_NVP(stiffening));
+    consistent_stiffening = stiffening == Stiffening::kConsistent;
+    a.Visit(Key("duration", &duration, {.form = Form::kPositive, .omit_zero = true}));
+    if (duration == 0) a.Comment("duration: the maneuver's end + 2 s (the default)");
+    a.Visit(Key("output_step", &output_step, {.form = Form::kPositive}));
+    a.Visit(Key("damping_ratio", &damping_ratio, {.form = Form::kNonNegative}));
+    a.Visit(SCOLE_NVP(solver));
+    a.Section("initial", [this](auto& s) {
+      s.Visit(Key("angular_velocity", &initial_angular_velocity));
+      s.Visit(Key("mode_amplitude", &initial_mode_amplitude));
+    });
+    a.Visit(Key("export_matrices_at", &export_times, {.form = Form::kNonNegative, .omit_zero = true}));
+    a.Visit(Key("eigenvalues_at", &eigen_times, {.form = Form::kNonNegative, .omit_zero = true}));
+    a.Visit(SCOLE_NVP(eigen_count));
+  }
+  /// Throws InputError (relative key) for counts and lists out of range.
+  void Validate() const;
 };
 
-const char* ToString(SimulationConfig::Equations e);
+/// The names of SimulationConfig::Equations in config files.
+constexpr std::array<EnumName<SimulationConfig::Equations>, 3> EnumNameTable(SimulationConfig::Equations) {
+  using E = SimulationConfig::Equations;
+  return {{{E::kNonlinear, "nonlinear"}, {E::kFirstOrder, "first_order"}, {E::kQuasiModal, "quasi_modal"}}};
+}
+/// The names of SimulationConfig::Stiffening in config files.
+constexpr std::array<EnumName<SimulationConfig::Stiffening>, 2> EnumNameTable(SimulationConfig::Stiffening) {
+  using S = SimulationConfig::Stiffening;
+  return {{{S::kConventional, "conventional"}, {S::kConsistent, "consistent"}}};
+}
+const char* ToString(SimulationConfig::Equations e);  ///< NameOf(e)
+
+/// The maneuver (zero-order motion, Sec. VI/VIII): maneuver/maneuver_config.hpp.
+using maneuver::ManeuverConfig;
 
 /// The actuation schemes to compare on the same maneuver (maneuver/actuation.hpp); each is
 /// one integration of the perturbation equations. Empty: one "shuttle" scheme.
