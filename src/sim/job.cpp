@@ -193,7 +193,7 @@ dynamics::RigidReference Job::OrbitReference(double t) const {
   const double rdot = vr * e * std::sin(nu), wo = h / (r * r), dwo = -2 * h * rdot / (r * r * r);
   Mat3 Cl = Mat3::Identity();  // LVLH -> inertial: x along the local horizontal, z down
   Vec3 wl = Vec3::Zero(), dwl = Vec3::Zero();
-  if (s.environment.attitude == "lvlh") {
+  if (s.environment.attitude == OrbitAttitude::kLvlh) {
     Cl.col(2) = -R.normalized();
     Cl.col(1) = -Vec3::UnitZ();
     Cl.col(0) = Cl.col(1).cross(Cl.col(2));

@@ -87,7 +87,7 @@ void Job::RunNonlinear() {
     const double GM = s.model.units.earth_gm, e = s.environment.eccentricity;
     const double rp = s.model.units.earth_radius + s.environment.altitude, vp = std::sqrt(GM * (1 + e) / rp);
     R0 = Vec3(rp, 0, 0);
-    if (s.environment.attitude == "lvlh") {
+    if (s.environment.attitude == OrbitAttitude::kLvlh) {
       // x0 along the velocity (Y), z0 toward the Earth (-X), y0 = z0 x x0 (-Z); turning at
       // the orbit's angular rate about -y0.
       Mat3 C;

@@ -60,7 +60,7 @@ TEST_F(io_ScenarioOverride, ValuesReachTheScenario) {
                    ParseSetArgument("modes.count=10")});  // the last of a key wins
   constexpr double kDeg = 3.14159265358979323846 / 180;
   EXPECT_EQ(s.maneuver.table_angle.back(), 60 * kDeg);
-  EXPECT_EQ(s.simulation->rtol, 1e-6);
+  EXPECT_EQ(s.simulation->solver.rtol, 1e-6);
   EXPECT_EQ(s.simulation->initial_mode_amplitude, 0.5);  // the `initial` map was created
   EXPECT_EQ(s.modes.count, 10);
 }

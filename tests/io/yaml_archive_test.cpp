@@ -99,12 +99,12 @@ TEST_F(io_YamlArchive, EnvironmentRoundTrip) {
   e.type = sim::EnvironmentType::kOrbit;
   e.altitude = 5e5;
   e.eccentricity = 0.1;
-  e.attitude = "inertial";
+  e.attitude = sim::OrbitAttitude::kInertial;
   const sim::EnvironmentConfig b = RoundTrip(e);
   EXPECT_EQ(b.type, e.type);
   EXPECT_EQ(b.altitude, e.altitude);
   EXPECT_EQ(b.eccentricity, e.eccentricity);
-  EXPECT_EQ(b.attitude, "inertial");
+  EXPECT_EQ(b.attitude, sim::OrbitAttitude::kInertial);
   sim::EnvironmentConfig lab;
   lab.type = sim::EnvironmentType::kLaboratory;  // gravity NaN: "standard"
   EXPECT_EQ(YamlWriteArchive::Write(lab), "type: laboratory\ngravity: standard\n");
@@ -196,7 +196,7 @@ TEST_F(io_YamlArchive, PicturesRoundTrip) {
   p.paraview = true;
   p.paraview_step = 0;
   p.timelapse.times = {0, 0.5};
-  p.timelapse.view = Vec3(1, 1, 0).normalized();
+  p.timelapse.view = Vec3(0, 0.6, 0.8);  // unit in floating point: reads back exactly
   p.timelapse.up = Vec3::UnitZ();
   p.timelapse.width = 100;
   p.frames.times = {1};
@@ -243,7 +243,7 @@ TEST_F(io_YamlArchive, FormsAndRequiredKeys) {
             File() + ":2:7: key 'axis': zero direction (got '[0, 0, 0]'; allowed: a non-zero vector or x, y, z, -x, "
                      "-y, -z)");
   EXPECT_EQ(ReadError<maneuver::ManeuverConfig>("type: table\naxis: x\ntable: [[0, 0], [1, 2, 3]]\n"),
-            File() + ":3:18: key 'table[1]': a row is [time, angle_deg] (got '3 numbers'; allowed: 2 numbers)");
+            File() + ":3:17: key 'table[1]': a row is [time, angle_deg] (got '3 numbers'; allowed: 2 numbers)");
 }
 
 TEST_F(io_YamlArchive, MisplacedKeysSayWhy) {

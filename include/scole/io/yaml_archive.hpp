@@ -13,6 +13,7 @@
 ///
 /// Writing: block YAML, two spaces per level, numbers in their shortest round-trip text,
 /// directions as x, -z ... when they are axes, strings plain when safe, else double-quoted.
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <type_traits>

@@ -46,12 +46,12 @@ struct EnvironmentConfig {
   /// LoadScenario to the unit system's standard gravity (laboratory), 0 elsewhere.
   double gravity = std::nan("");
   // Orbit (Eq. 11: point-mass Earth, GM of the model's unit system): perigee altitude above the
-  // equatorial radius [length], eccentricity, and the initial attitude: "lvlh" (body axes on
+  // equatorial radius [length], eccentricity, and the initial attitude: lvlh (body axes on
   // the local vertical/local horizontal frame and turning with it, x0 along the velocity,
-  // z0 toward the Earth's centre), or "inertial" (not turning).
+  // z0 toward the Earth's centre), or inertial (not turning).
   double altitude = 0;
   double eccentricity = 0;
-  std::string attitude = "lvlh";
+  OrbitAttitude attitude = OrbitAttitude::kLvlh;
 
   /// The keys: type; gravity (laboratory); altitude, eccentricity, attitude (orbit).
   template <typename Archive>
@@ -63,9 +63,7 @@ struct EnvironmentConfig {
     const Misplaced not_orbit{!orbit, "only used in the orbit environment", "remove the key, or type: orbit"};
     a.Visit(Key("altitude", &altitude, {.form = Form::kPositive, .required = true}), orbit, not_orbit);
     a.Visit(Key("eccentricity", &eccentricity, {.form = Form::kNonNegative}), orbit, not_orbit);
-    OrbitAttitude att = attitude == "inertial" ? OrbitAttitude::kInertial : OrbitAttitude::kLvlh;
-    a.Visit(Key("attitude", &att), orbit, not_orbit);
-    attitude = NameOf(att);
+    a.Visit(Key("attitude", &attitude), orbit, not_orbit);
   }
   /// Throws InputError (relative key) for an open orbit.
   void Validate() const;
