@@ -93,46 +93,4 @@ std::string OverriddenYamlText(const std::string& path, const std::vector<Config
   return e.c_str();
 }
 
-namespace {
-
-/// The value at `key` (a.b[2]) below `node`, as text; empty when absent.
-std::string ValueAt(YAML::Node node, const std::string& key) {
-  std::size_t i = 0;
-  while (i < key.size() && node) {
-    if (key[i] == '.') ++i;
-    if (key[i] == '[') {
-      const std::size_t close = key.find(']', i);
-      const std::size_t index = std::stoul(key.substr(i + 1, close - i - 1));
-      if (!node.IsSequence() || index >= node.size()) return "";
-      node.reset(node[index]);
-      i = close + 1;
-      continue;
-    }
-    const std::size_t end = key.find_first_of(".[", i);
-    const std::string name = key.substr(i, end == std::string::npos ? std::string::npos : end - i);
-    if (!node.IsMap() || !node[name]) return "";
-    node.reset(node[name]);
-    i = end == std::string::npos ? key.size() : end;
-  }
-  if (!node || node.IsNull()) return "";
-  if (node.IsScalar()) return node.Scalar();
-  YAML::Emitter e;
-  e << YAML::Flow << node;
-  return e.c_str();
-}
-
-}  // namespace
-
-std::vector<std::string> ValuesAt(const std::string& yaml_text, const std::vector<std::string>& keys) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception&) {
-    return std::vector<std::string>(keys.size());
-  }
-  std::vector<std::string> v;
-  for (const auto& k : keys) v.push_back(ValueAt(root, k));
-  return v;
-}
-
 }  // namespace scole::io

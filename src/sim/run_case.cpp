@@ -5,8 +5,9 @@
 #include <cmath>
 #include <filesystem>
 
-#include "scole/io/config_node.hpp"
 #include "scole/core/error.hpp"
+#include "scole/io/config_node.hpp"
+#include "scole/io/csv.hpp"
 #include "scole/io/hdf5_results.hpp"
 #include "scole/io/json.hpp"
 #include "scole/sim/modal_job.hpp"
@@ -49,10 +50,12 @@ std::string CaseConfigText(const std::string& config, const std::vector<io::Conf
 
 namespace {
 
-/// The job's files and report.
+/// The job's results: summary.json's text, the tables, the other files, the report.
 struct JobOutput {
-  std::string summary, report;
-  std::vector<std::pair<std::string, std::string>> files;  // summary.json first
+  io::Json summary;
+  std::string summary_text, report;
+  std::vector<Table> tables;
+  std::vector<std::pair<std::string, std::string>> files;
 };
 
 JobOutput RunJob(const Scenario& scenario, const ProgressFn& progress, const std::atomic<int>* stop,
@@ -64,18 +67,19 @@ JobOutput RunJob(const Scenario& scenario, const ProgressFn& progress, const std
       if (progress) progress(t, t_end);
     };
     SimulationJobResult r = RunSimulationJob(scenario, hook, cache);
-    o.summary = r.summary.Dump();
-    o.files = {{"summary.json", o.summary}, {"history.csv", std::move(r.history_csv)}};
-    for (auto& f : r.files) o.files.push_back(std::move(f));  // matrices, tables, pictures
+    o.summary = std::move(r.summary);
+    o.tables = std::move(r.tables);
+    o.files = std::move(r.files);  // matrices, pictures
     o.report = std::move(r.report);
   } else {
     ModalJobResult r = RunModalJob(scenario);
     if (stop && stop->load() != 0) throw Interrupted();
-    o.summary = r.summary.Dump();
-    o.files = {{"summary.json", o.summary}, {"modes.csv", std::move(r.modes_csv)}};
-    for (auto& f : r.files) o.files.push_back(std::move(f));  // mode pictures
+    o.summary = std::move(r.summary);
+    o.tables = std::move(r.tables);
+    o.files = std::move(r.files);  // mode pictures
     o.report = std::move(r.report);
   }
+  o.summary_text = o.summary.Dump();
   return o;
 }
 
@@ -86,14 +90,6 @@ io::Json ErrorJson(RunStatus s, const std::string& message) {
   j["exit_code"] = ExitCode(s);
   j["message"] = message;
   return j;
-}
-
-/// results.h5: the job's CSV tables and its summary.
-std::string Hdf5Of(const JobOutput& job) {
-  std::vector<std::pair<std::string, std::string>> tables;
-  for (const auto& [name, text] : job.files)
-    if (name.size() > 4 && name.compare(name.size() - 4, 4, ".csv") == 0) tables.emplace_back(name, text);
-  return io::Hdf5ResultsImage(job.summary, tables);
 }
 
 io::Json InputErrorJson(const InputError& e) {
@@ -143,14 +139,18 @@ RunOutcome RunCase(const RunRequest& q) {
     JobOutput job = RunJob(scenario, q.progress, q.stop, q.cache);
     if (!q.out_dir.empty()) {
       io::AtomicOutputs out(q.out_dir);
-      if (q.hdf5 || (scenario.pictures && scenario.pictures->hdf5)) out.Add("results.h5", Hdf5Of(job));  // before the tables are moved out of `job`
+      // The tables twice from the same doubles: CSV text, and (asked for) HDF5 at full precision.
+      if (q.hdf5 || (scenario.pictures && scenario.pictures->hdf5))
+        out.Add("results.h5", io::Hdf5ResultsImage(job.summary_text, job.tables));
+      out.Add("summary.json", job.summary_text);
+      for (const Table& t : job.tables) out.Add(t.name + ".csv", io::CsvText(t));
       for (auto& [name, text] : job.files) out.Add(name, std::move(text));
       if (q.write_config) out.Add("config.yaml", o.config_text);
       out.Commit();
       std::error_code ec;
       std::filesystem::remove(std::filesystem::path(q.out_dir) / "error.json", ec);
     }
-    o.summary_json = std::move(job.summary);
+    o.summary = std::move(job.summary);
     o.report = std::move(job.report);
     return finish(RunStatus::kOk);
   } catch (const Interrupted&) {

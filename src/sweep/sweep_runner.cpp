@@ -7,6 +7,7 @@
 // time (docs/config.md, "Sweeps").
 #include "scole/sweep/sweep_runner.hpp"
 
+
 #include <algorithm>
 #include <cstdio>
 #include <exception>
@@ -17,8 +18,6 @@
 #include <random>
 #include <sstream>
 #include <thread>
-
-#include "scole/io/config_node.hpp"
 
 namespace scole::sweep {
 
@@ -34,18 +33,31 @@ std::optional<std::string> ReadFile(const fs::path& p) {
   return ss.str();
 }
 
-std::vector<std::string> ReportValues(const std::string& summary_json, const std::vector<std::string>& keys) {
-  return io::ValuesAt(summary_json, keys);  // JSON is YAML
+/// The report values of a summary: each key's value as a table cell (io::Json::Text), empty
+/// when absent.
+std::vector<std::string> ReportValues(const io::Json& summary, const std::vector<std::string>& keys) {
+  std::vector<std::string> v;
+  for (const auto& k : keys) {
+    const io::Json* node = summary.Find(k);
+    v.push_back(node ? node->Text() : std::string());
+  }
+  return v;
 }
 
 /// --resume: the case finished before with the same resolved config (and wrote results.h5 if
 /// this run asks for it).
-std::optional<std::string> FinishedSummary(const fs::path& dir, const std::string& config_text, bool hdf5) {
+std::optional<io::Json> FinishedSummary(const fs::path& dir, const std::string& config_text, bool hdf5) {
   std::error_code ec;
   if (config_text.empty() || (hdf5 && !fs::exists(dir / "results.h5", ec))) return std::nullopt;
   const auto config = ReadFile(dir / "config.yaml");
   if (!config || *config != config_text) return std::nullopt;
-  return ReadFile(dir / "summary.json");
+  const auto text = ReadFile(dir / "summary.json");
+  if (!text) return std::nullopt;
+  try {
+    return io::Json::Parse(*text, (dir / "summary.json").string());
+  } catch (const InputError&) {
+    return std::nullopt;  // not a summary this program wrote: run the case again
+  }
 }
 
 struct Runner {
@@ -81,7 +93,7 @@ struct Runner {
     r.status = o.status;
     r.message = o.message;
     r.wall_time = o.wall_time;
-    r.values = o.status == sim::RunStatus::kOk ? ReportValues(o.summary_json, spec.report)
+    r.values = o.status == sim::RunStatus::kOk ? ReportValues(o.summary, spec.report)
                                                : std::vector<std::string>(spec.report.size());
     return r;
   }

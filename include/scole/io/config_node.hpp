@@ -95,9 +95,4 @@ std::string ResolvePath(const std::string& base_file, const std::string& relativ
 /// does not load was asked to run). Throws InputError as ConfigNode::Load.
 std::string OverriddenYamlText(const std::string& path, const std::vector<ConfigOverride>& overrides);
 
-/// The values at `keys` (a.b[2]) of a YAML or JSON document, as text (scalars as written,
-/// lists and maps as flow YAML); "" for a key that is absent or null, and for every key
-/// when the text does not parse.
-std::vector<std::string> ValuesAt(const std::string& yaml_text, const std::vector<std::string>& keys);
-
 }  // namespace scole::io
