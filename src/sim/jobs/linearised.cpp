@@ -55,7 +55,7 @@ dynamics::RigidReference OrbitReference(const Plan& plan, double t) {
   const OrbitState o = KeplerOrbit(s, t);
   Mat3 Cl = Mat3::Identity();  // LVLH -> inertial: x along the local horizontal, z down
   Vec3 wl = Vec3::Zero(), dwl = Vec3::Zero();
-  if (s.environment.attitude == "lvlh") {
+  if (s.environment.attitude == OrbitAttitude::kLvlh) {
     Cl.col(2) = -o.R.normalized();
     Cl.col(1) = -Vec3::UnitZ();
     Cl.col(0) = Cl.col(1).cross(Cl.col(2));

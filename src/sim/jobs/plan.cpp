@@ -81,10 +81,10 @@ void PlanOutputs(const SimulationConfig& c, Plan& p) {
 }
 
 void PlanSolver(const SimulationConfig& c, Plan& p) {
-  p.solver.method = c.method == "adams" ? integrate::Method::kAdams : integrate::Method::kBdf;
-  p.solver.rtol = c.rtol;
-  p.solver.atol = c.atol;
-  p.solver.max_order = c.max_order;
+  p.solver.method = c.solver.method;
+  p.solver.rtol = c.solver.rtol;
+  p.solver.atol = c.solver.atol;
+  p.solver.max_order = c.solver.max_order;
   p.solver.Validate();
   p.stiffening = c.consistent_stiffening ? dynamics::Stiffening::kConsistent : dynamics::Stiffening::kConventional;
 }
