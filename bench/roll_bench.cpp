@@ -8,15 +8,15 @@
 namespace {
 
 scole::sim::Scenario Roll(scole::sim::SimulationConfig::Equations e, int modes, double rtol,
-                          const char* method = "adams", int max_order = 0) {
+                          scole::integrate::Method method = scole::integrate::Method::kAdams, int max_order = 0) {
   scole::sim::Scenario s =
       scole::sim::LoadScenario(std::string(SCOLE_SOURCE_DIR) + "/data/configs/scole-roll180.yaml");
   s.simulation->equations = e;
   s.simulation->modes = modes;
-  s.simulation->rtol = rtol;
-  s.simulation->atol = rtol * 1e-2;
-  s.simulation->method = method;
-  s.simulation->max_order = max_order;
+  s.simulation->solver.rtol = rtol;
+  s.simulation->solver.atol = rtol * 1e-2;
+  s.simulation->solver.method = method;
+  s.simulation->solver.max_order = max_order;
   s.simulation->duration = 3.8575;  // the maneuver itself (Sec. VIII: "about 3.9 s")
   return s;
 }
@@ -64,7 +64,7 @@ BENCHMARK(BM_Roll30ThreeSchemes)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // Full FE order (180 DOFs): BDF at order 2 (undamped stiff modes), the N x N Newton solver.
 void BM_FirstOrderFullBdf2(benchmark::State& state) {
-  Run(state, Roll(scole::sim::SimulationConfig::Equations::kFirstOrder, 0, state.range(0) == 6 ? 1e-6 : 1e-8, "bdf", 2));
+  Run(state, Roll(scole::sim::SimulationConfig::Equations::kFirstOrder, 0, state.range(0) == 6 ? 1e-6 : 1e-8, scole::integrate::Method::kBdf, 2));
 }
 BENCHMARK(BM_FirstOrderFullBdf2)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond)->Iterations(1);
 

@@ -1,7 +1,7 @@
 // io::ConfigNode: the yaml-cpp-free face of the strict reader (yaml_reader.hpp).
 #include "scole/io/config_node.hpp"
 
-#include "io/yaml_reader.hpp"
+#include "yaml_reader.hpp"
 
 namespace scole::io {
 

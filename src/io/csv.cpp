@@ -8,7 +8,10 @@ namespace scole::io {
 
 std::string CsvText(const Table& table) {
   std::string s;
-  for (std::size_t k = 0; k < table.columns.size(); ++k) s += (k ? "," : "") + table.columns[k].Header();
+  for (std::size_t k = 0; k < table.columns.size(); ++k) {
+    if (k) s += ',';
+    s += table.columns[k].Header();
+  }
   s += '\n';
   const std::size_t rows = table.rows();
   for (std::size_t i = 0; i < rows; ++i) {

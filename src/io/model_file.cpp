@@ -168,6 +168,97 @@ void ReadRigidParts(const YamlReader& r, const YamlReader& points, model::ModelS
 
 }  // namespace
 
+namespace {
+
+void ReadUnitsAndMesh(const YamlReader& root, model::ModelSpec& m) {
+  const YamlReader units = root["units"];
+  const std::string un = units.AsString();
+  const UnitSystem* us = FindUnitSystem(un);
+  if (!us) units.Fail("unknown unit system", un, KnownUnitSystems());
+  m.units = *us;
+  if (!root.Has("mesh")) return;
+  const YamlReader mesh = root["mesh"];
+  mesh.ExpectMap({"refinement"});
+  m.refinement = mesh.Get("refinement", 1);
+  if (m.refinement < 1 || m.refinement > 64)
+    mesh["refinement"].Fail("out of range", std::to_string(m.refinement), "an integer from 1 to 64");
+}
+
+model::MemberSpec ReadMember(const YamlReader& r, const model::ModelSpec& m, std::set<std::string>& names) {
+  r.ExpectMap({"name", "group", "from", "to", "section", "elements", "reference"});
+  model::MemberSpec mm;
+  mm.where = r.where();
+  mm.name = r["name"].AsString();
+  if (!names.insert(mm.name).second) r["name"].Fail("duplicate member name", mm.name, "a unique name");
+  mm.group = r.Get("group", mm.name);
+  mm.from = r["from"].AsString();
+  mm.to = r["to"].AsString();
+  for (const char* k : {"from", "to"}) {
+    const std::string p = r[k].AsString();
+    if (!m.FindPoint(p)) r[k].Fail("unknown point", p, PointNames(m));
+  }
+  const Vec3 axis = m.FindPoint(mm.to)->x - m.FindPoint(mm.from)->x;
+  if (axis.norm() <= 0) r["to"].Fail("the member has zero length", mm.to, "two distinct points");
+  mm.section = r["section"].AsString();
+  if (!m.FindSection(mm.section)) r["section"].Fail("unknown section", mm.section, "a name under 'sections'");
+  mm.elements = r.Get("elements", 1);
+  if (mm.elements < 1 || mm.elements > 1000)
+    r["elements"].Fail("out of range", std::to_string(mm.elements), "an integer from 1 to 1000");
+  if (r.Has("reference")) {
+    const Vec3 ref = r["reference"].AsVec3();
+    if (ref.cross(axis.normalized()).norm() < 1e-6 * ref.norm() || ref.norm() == 0)
+      r["reference"].Fail("parallel to the member (or zero)", "", "a vector not parallel to the member");
+    mm.reference = ref;
+  }
+  return mm;
+}
+
+model::LumpedMassSpec ReadLumpedMass(const YamlReader& r, const model::ModelSpec& m) {
+  r.ExpectMap({"name", "point", "mass", "body", "source"});
+  model::LumpedMassSpec l;
+  l.where = r.where();
+  l.name = r["name"].AsString();
+  for (const auto& other : m.lumped_masses)
+    if (other.name == l.name)
+      r["name"].Fail("duplicate lumped mass name", l.name,
+                     m.rigid_parts_urdf.empty() ? "a unique name"
+                                                : "a unique name (the links of " + m.rigid_parts_urdf +
+                                                      " with <inertial> are lumped masses too)");
+  l.point = r["point"].AsString();
+  if (!m.FindPoint(l.point)) r["point"].Fail("unknown point", l.point, PointNames(m));
+  l.mass = r["mass"].Positive();
+  l.body = r.Get("body", std::string());
+  if (!l.body.empty() && !m.FindBody(l.body)) r["body"].Fail("unknown body", l.body, BodyNames(m));
+  return l;
+}
+
+model::SuspensionSpec ReadSuspension(const YamlReader& s, const model::ModelSpec& m) {
+  s.ExpectMap({"members", "support", "joint", "placement", "joint_height"});
+  model::SuspensionSpec sp;
+  const YamlReader sm = s["members"];
+  sp.members = sm.AsStrings();
+  if (sp.members.size() != 1) sm.Fail("the suspension is one cable member", std::to_string(sp.members.size()) + " members", "a list of one member name");
+  sp.support = ReadConnection(s["support"], false, m);
+  sp.joint = ReadConnection(s["joint"], true, m);
+  if (sp.joint.body != m.reference_body)
+    s["joint"]["body"].Fail("the suspension joint must be on the reference body", sp.joint.body, m.reference_body);
+  const model::MemberSpec* cable = nullptr;
+  for (const auto& mm : m.members)
+    if (mm.name == sp.members[0]) cable = &mm;
+  if (!cable) sm.At(0).Fail("unknown member", sp.members[0], "a name under 'members'");
+  const bool ends_ok = (cable->from == sp.support.point && cable->to == sp.joint.point) ||
+                       (cable->to == sp.support.point && cable->from == sp.joint.point);
+  if (!ends_ok)
+    sm.At(0).Fail("the cable must run from the support point to the joint point", cable->from + " -> " + cable->to,
+                  sp.support.point + " -> " + sp.joint.point);
+  const std::string pl = s.Has("placement") ? s["placement"].AsChoice({"level", "as_given"}) : "level";
+  sp.placement = pl == "level" ? model::JointPlacement::kLevel : model::JointPlacement::kAsGiven;
+  if (sp.placement == model::JointPlacement::kLevel) sp.joint_height = s["joint_height"].Positive();
+  return sp;
+}
+
+}  // namespace
+
 model::ModelSpec LoadModel(const std::string& path) {
   const YamlReader root = YamlReader::Load(path);
   root.ExpectMap({"name", "units", "description", "source", "mesh", "points", "sections", "members",
@@ -175,23 +266,9 @@ model::ModelSpec LoadModel(const std::string& path) {
   model::ModelSpec m;
   m.file = path;
   m.name = root["name"].AsString();
-  const YamlReader units = root["units"];
-  const std::string un = units.AsString();
-  const UnitSystem* us = FindUnitSystem(un);
-  if (!us) units.Fail("unknown unit system", un, KnownUnitSystems());
-  m.units = *us;
-  if (root.Has("mesh")) {
-    const YamlReader mesh = root["mesh"];
-    mesh.ExpectMap({"refinement"});
-    m.refinement = mesh.Get("refinement", 1);
-    if (m.refinement < 1 || m.refinement > 64)
-      mesh["refinement"].Fail("out of range", std::to_string(m.refinement), "an integer from 1 to 64");
-  }
-
+  ReadUnitsAndMesh(root, m);
   for (const auto& [name, p] : root["points"].Items()) m.points.push_back({name, p.AsVec3()});
-
   for (const auto& [name, s] : root["sections"].Items()) m.sections.push_back({name, ReadSection(s)});
-
   if (root.Has("rigid_parts")) {
     if (root.Has("bodies"))
       root["bodies"].Fail("the reference body is given twice: under 'bodies' and by rigid_parts.urdf", "",
@@ -203,89 +280,16 @@ model::ModelSpec LoadModel(const std::string& path) {
   m.reference_body = root.Get("reference_body", m.bodies.front().name);
   if (!m.FindBody(m.reference_body))
     root["reference_body"].Fail("unknown body", m.reference_body, BodyNames(m));
-
   const YamlReader members = root["members"];
   members.ExpectSequence();
   std::set<std::string> member_names;
-  for (std::size_t i = 0; i < members.size(); ++i) {
-    const YamlReader r = members.At(i);
-    r.ExpectMap({"name", "group", "from", "to", "section", "elements", "reference"});
-    model::MemberSpec mm;
-    mm.where = r.where();
-    mm.name = r["name"].AsString();
-    if (!member_names.insert(mm.name).second) r["name"].Fail("duplicate member name", mm.name, "a unique name");
-    mm.group = r.Get("group", mm.name);
-    mm.from = r["from"].AsString();
-    mm.to = r["to"].AsString();
-    for (const char* k : {"from", "to"}) {
-      const std::string p = r[k].AsString();
-      if (!m.FindPoint(p)) r[k].Fail("unknown point", p, PointNames(m));
-    }
-    const Vec3 axis = m.FindPoint(mm.to)->x - m.FindPoint(mm.from)->x;
-    if (axis.norm() <= 0) r["to"].Fail("the member has zero length", mm.to, "two distinct points");
-    mm.section = r["section"].AsString();
-    if (!m.FindSection(mm.section)) r["section"].Fail("unknown section", mm.section, "a name under 'sections'");
-    mm.elements = r.Get("elements", 1);
-    if (mm.elements < 1 || mm.elements > 1000)
-      r["elements"].Fail("out of range", std::to_string(mm.elements), "an integer from 1 to 1000");
-    if (r.Has("reference")) {
-      const Vec3 ref = r["reference"].AsVec3();
-      if (ref.cross(axis.normalized()).norm() < 1e-6 * ref.norm() || ref.norm() == 0)
-        r["reference"].Fail("parallel to the member (or zero)", "", "a vector not parallel to the member");
-      mm.reference = ref;
-    }
-    m.members.push_back(mm);
-  }
-
+  for (std::size_t i = 0; i < members.size(); ++i) m.members.push_back(ReadMember(members.At(i), m, member_names));
   if (root.Has("lumped_masses")) {
     const YamlReader lm = root["lumped_masses"];
     lm.ExpectSequence();
-    for (std::size_t i = 0; i < lm.size(); ++i) {
-      const YamlReader r = lm.At(i);
-      r.ExpectMap({"name", "point", "mass", "body", "source"});
-      model::LumpedMassSpec l;
-      l.where = r.where();
-      l.name = r["name"].AsString();
-      for (const auto& other : m.lumped_masses)
-        if (other.name == l.name)
-          r["name"].Fail("duplicate lumped mass name", l.name,
-                         m.rigid_parts_urdf.empty() ? "a unique name"
-                                                    : "a unique name (the links of " + m.rigid_parts_urdf +
-                                                          " with <inertial> are lumped masses too)");
-      l.point = r["point"].AsString();
-      if (!m.FindPoint(l.point)) r["point"].Fail("unknown point", l.point, PointNames(m));
-      l.mass = r["mass"].Positive();
-      l.body = r.Get("body", std::string());
-      if (!l.body.empty() && !m.FindBody(l.body)) r["body"].Fail("unknown body", l.body, BodyNames(m));
-      m.lumped_masses.push_back(l);
-    }
+    for (std::size_t i = 0; i < lm.size(); ++i) m.lumped_masses.push_back(ReadLumpedMass(lm.At(i), m));
   }
-
-  if (root.Has("suspension")) {
-    const YamlReader s = root["suspension"];
-    s.ExpectMap({"members", "support", "joint", "placement", "joint_height"});
-    model::SuspensionSpec sp;
-    const YamlReader sm = s["members"];
-    sp.members = sm.AsStrings();
-    if (sp.members.size() != 1) sm.Fail("the suspension is one cable member", std::to_string(sp.members.size()) + " members", "a list of one member name");
-    sp.support = ReadConnection(s["support"], false, m);
-    sp.joint = ReadConnection(s["joint"], true, m);
-    if (sp.joint.body != m.reference_body)
-      s["joint"]["body"].Fail("the suspension joint must be on the reference body", sp.joint.body, m.reference_body);
-    const model::MemberSpec* cable = nullptr;
-    for (const auto& mm : m.members)
-      if (mm.name == sp.members[0]) cable = &mm;
-    if (!cable) sm.At(0).Fail("unknown member", sp.members[0], "a name under 'members'");
-    const bool ends_ok = (cable->from == sp.support.point && cable->to == sp.joint.point) ||
-                         (cable->to == sp.support.point && cable->from == sp.joint.point);
-    if (!ends_ok)
-      sm.At(0).Fail("the cable must run from the support point to the joint point", cable->from + " -> " + cable->to,
-                    sp.support.point + " -> " + sp.joint.point);
-    const std::string pl = s.Has("placement") ? s["placement"].AsChoice({"level", "as_given"}) : "level";
-    sp.placement = pl == "level" ? model::JointPlacement::kLevel : model::JointPlacement::kAsGiven;
-    if (sp.placement == model::JointPlacement::kLevel) sp.joint_height = s["joint_height"].Positive();
-    m.suspension = sp;
-  }
+  if (root.Has("suspension")) m.suspension = ReadSuspension(root["suspension"], m);
   CheckConnected(m, members);
   return m;
 }

@@ -78,24 +78,19 @@ class Failer {
 
 }  // namespace
 
-UrdfRigidParts ReadUrdfRigidParts(const std::string& path, const UnitSystem& units, const SourceLocation& where,
-                                  const std::string& key) {
-  namespace fs = std::filesystem;
-  const Failer f(path, where, key);
+namespace {
+
+std::string ReadText(const std::string& path, const Failer& f) {
   std::error_code ec;
   std::ifstream in(path);
-  if (fs::is_directory(path, ec) || !in)
+  if (std::filesystem::is_directory(path, ec) || !in)
     f.Fail(path, "cannot open the URDF file", "", "an existing, readable URDF file (a path relative to the model file)");
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string xml = ss.str();
+  return ss.str();
+}
 
-  // urdfdom's tinyxml says what is wrong with malformed XML but not where: parse it here first.
-  TiXmlDocument doc;
-  doc.Parse(xml.c_str());
-  if (doc.Error())
-    f.Fail(path + ":" + std::to_string(doc.ErrorRow()) + ":" + std::to_string(doc.ErrorCol()),
-           std::string("malformed XML: ") + doc.ErrorDesc(), "", "well-formed XML");
+urdf::ModelInterfaceSharedPtr ParseModel(const std::string& xml, const std::string& path, const Failer& f) {
   urdf::ModelInterfaceSharedPtr model;
   std::string rejected;
   {
@@ -111,62 +106,89 @@ UrdfRigidParts ReadUrdfRigidParts(const std::string& path, const UnitSystem& uni
   if (!model || !rejected.empty())
     f.Fail(path, "urdfdom rejects the URDF: " + (rejected.empty() ? std::string("no model") : rejected), "",
            "a URDF that urdfdom accepts");
+  return model;
+}
 
+// Mass, centre of mass and inertia about it of a link's <inertial>, in the body frame and the
+// model's units.
+std::tuple<double, Vec3, Mat3> Inertial(const urdf::Link& link, const Frame& X, const std::string& at,
+                                         const UnitSystem& units, const Failer& f) {
   const double L = units.length_in_m, M = units.mass_in_kg;  // SI -> model units: divide
-  UrdfRigidParts out;
-  // Mass, centre of mass and inertia about it of a link's <inertial>, in the body frame.
-  auto inertial = [&](const urdf::Link& link, const Frame& X, const std::string& at) {
-    const urdf::Inertial& inl = *link.inertial;
-    const Frame C = X * ToFrame(inl.origin);
-    Mat3 I;  // URDF's ixy is the matrix entry, -sum m x y: the model's own convention
-    I << inl.ixx, inl.ixy, inl.ixz, inl.ixy, inl.iyy, inl.iyz, inl.ixz, inl.iyz, inl.izz;
-    if (!std::isfinite(inl.mass) || inl.mass <= 0)
-      f.Fail(at, "<inertial><mass> must be positive", Num(inl.mass),
-             "a mass > 0 [kg] (a link without mass is an attachment point: leave out <inertial>)");
-    const std::string problem = InertiaProblem(I);
-    if (!problem.empty())
-      f.Fail(at, "<inertial><inertia> is not a physical inertia matrix", problem + " [kg m^2]", kPhysicalInertia);
-    return std::tuple{inl.mass / M, Vec3(C.p / L), Mat3(C.R * I * C.R.transpose() / (M * L * L))};
-  };
+  const urdf::Inertial& inl = *link.inertial;
+  const Frame C = X * ToFrame(inl.origin);
+  Mat3 I;  // URDF's ixy is the matrix entry, -sum m x y: the model's own convention
+  I << inl.ixx, inl.ixy, inl.ixz, inl.ixy, inl.iyy, inl.iyz, inl.ixz, inl.iyz, inl.izz;
+  if (!std::isfinite(inl.mass) || inl.mass <= 0)
+    f.Fail(at, "<inertial><mass> must be positive", Num(inl.mass),
+           "a mass > 0 [kg] (a link without mass is an attachment point: leave out <inertial>)");
+  const std::string problem = InertiaProblem(I);
+  if (!problem.empty())
+    f.Fail(at, "<inertial><inertia> is not a physical inertia matrix", problem + " [kg m^2]", kPhysicalInertia);
+  return std::tuple{inl.mass / M, Vec3(C.p / L), Mat3(C.R * I * C.R.transpose() / (M * L * L))};
+}
 
+// A link's <visual> meshes, posed in the body frame.
+void AddVisuals(const urdf::Link& link, const Frame& X, const std::string& at, const std::string& path,
+                double L, const Failer& f, UrdfRigidParts& out) {
+  for (const auto& v : link.visual_array) {
+    if (!v || !v->geometry || v->geometry->type != urdf::Geometry::MESH) continue;
+    const auto& mesh = static_cast<const urdf::Mesh&>(*v->geometry);
+    std::string file = mesh.filename;
+    if (file.rfind("package://", 0) == 0)
+      f.Fail(at, "<visual><mesh> package:// URIs are not resolved", file,
+             "a path relative to the URDF file, an absolute path or file://");
+    if (file.rfind("file://", 0) == 0) file = file.substr(7);
+    const Frame V = X * ToFrame(v->origin);
+    out.meshes.push_back({link.name, (std::filesystem::path(path).parent_path() / file).lexically_normal().string(),
+                          Vec3(mesh.scale.x, mesh.scale.y, mesh.scale.z) / L, V.p / L, V.R});
+  }
+}
+
+// A link other than the root: an attachment point, and a lumped mass when it has an <inertial>.
+void AddPart(const urdf::Link& link, const Frame& X, const std::string& at, const std::string& root_name,
+             const UnitSystem& units, const SourceLocation& where, const Failer& f, UrdfRigidParts& out) {
+  if (!X.p.allFinite()) f.Fail(at, "position is not finite", "", "finite joint origins");
+  out.points.push_back({link.name, X.p / units.length_in_m});
+  if (!link.inertial) return;
+  const Vec3 offset = ToFrame(link.inertial->origin).p;
+  if (offset.norm() > 0)
+    f.Fail(at, "<inertial><origin> xyz must be zero on a link other than the root",
+           Num(offset.x()) + " " + Num(offset.y()) + " " + Num(offset.z()),
+           "0 0 0: put the link's frame at its centre of mass (the joint origin)");
+  const auto [m, c, I] = Inertial(link, X, at, units, f);
+  out.lumped_masses.push_back({link.name, link.name, m, root_name, where});
+  out.body.inertia += I;  // its own rotational inertia, exact for a part of the rigid body
+}
+
+}  // namespace
+
+UrdfRigidParts ReadUrdfRigidParts(const std::string& path, const UnitSystem& units, const SourceLocation& where,
+                                  const std::string& key) {
+  const Failer f(path, where, key);
+  const std::string xml = ReadText(path, f);
+  // urdfdom's tinyxml says what is wrong with malformed XML but not where: parse it here first.
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error())
+    f.Fail(path + ":" + std::to_string(doc.ErrorRow()) + ":" + std::to_string(doc.ErrorCol()),
+           std::string("malformed XML: ") + doc.ErrorDesc(), "", "well-formed XML");
+  const urdf::ModelInterfaceSharedPtr model = ParseModel(xml, path, f);
+
+  UrdfRigidParts out;
   const urdf::LinkConstSharedPtr root = model->getRoot();
   const std::string root_at = f.Element(doc, "link", root->name);
   if (!root->inertial)
     f.Fail(root_at, "the root link is the reference body and needs an <inertial>", "", "<inertial> with mass and inertia");
   out.body.name = root->name;
-  std::tie(out.body.mass, out.body.center_of_mass, out.body.inertia) = inertial(*root, Frame{}, root_at);
+  std::tie(out.body.mass, out.body.center_of_mass, out.body.inertia) = Inertial(*root, Frame{}, root_at, units, f);
 
   // Breadth first from the root, each link with its frame in the body frame.
   std::vector<std::pair<urdf::LinkConstSharedPtr, Frame>> links{{root, Frame{}}};
   for (std::size_t i = 0; i < links.size(); ++i) {
     const auto [link, X] = links[i];
     const std::string at = f.Element(doc, "link", link->name);
-    if (link != root) {
-      if (!X.p.allFinite()) f.Fail(at, "position is not finite", "", "finite joint origins");
-      out.points.push_back({link->name, X.p / L});
-      if (link->inertial) {
-        const Vec3 offset = ToFrame(link->inertial->origin).p;
-        if (offset.norm() > 0)
-          f.Fail(at, "<inertial><origin> xyz must be zero on a link other than the root",
-                 Num(offset.x()) + " " + Num(offset.y()) + " " + Num(offset.z()),
-                 "0 0 0: put the link's frame at its centre of mass (the joint origin)");
-        const auto [m, c, I] = inertial(*link, X, at);
-        out.lumped_masses.push_back({link->name, link->name, m, root->name, where});
-        out.body.inertia += I;  // its own rotational inertia, exact for a part of the rigid body
-      }
-    }
-    for (const auto& v : link->visual_array) {
-      if (!v || !v->geometry || v->geometry->type != urdf::Geometry::MESH) continue;
-      const auto& mesh = static_cast<const urdf::Mesh&>(*v->geometry);
-      std::string file = mesh.filename;
-      if (file.rfind("package://", 0) == 0)
-        f.Fail(at, "<visual><mesh> package:// URIs are not resolved", file,
-               "a path relative to the URDF file, an absolute path or file://");
-      if (file.rfind("file://", 0) == 0) file = file.substr(7);
-      const Frame V = X * ToFrame(v->origin);
-      out.meshes.push_back({link->name, (fs::path(path).parent_path() / file).lexically_normal().string(),
-                            Vec3(mesh.scale.x, mesh.scale.y, mesh.scale.z) / L, V.p / L, V.R});
-    }
+    if (link != root) AddPart(*link, X, at, root->name, units, where, f, out);
+    AddVisuals(*link, X, at, path, units.length_in_m, f, out);
     for (const auto& j : link->child_joints) {
       static const char* const kTypes[] = {"unknown", "revolute", "continuous", "prismatic", "floating", "planar", "fixed"};
       if (j->type != urdf::Joint::FIXED)
