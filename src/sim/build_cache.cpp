@@ -32,8 +32,8 @@ struct BuildCache::Impl {
 BuildCache::BuildCache(int capacity) : impl_(std::make_unique<Impl>()) { impl_->capacity = capacity; }
 BuildCache::~BuildCache() = default;
 
-std::shared_ptr<const void> BuildCache::Find(const std::type_info& type, const std::string& key,
-                                             const std::function<std::shared_ptr<const void>()>& build) {
+std::shared_ptr<const void> BuildCache::FindOrBuild(const std::type_info& type, const std::string& key,
+                                                    const std::function<std::shared_ptr<const void>()>& build) {
   Impl& c = *impl_;
   const std::string k = std::string(type.name()) + '\n' + key;
   std::unique_lock<std::mutex> lock(c.mutex);

@@ -64,7 +64,7 @@ enum class Stiffening {
 };
 
 /// Eq. 50 at full FE order, x = [R_1 | beta | q] (N = 6 + n), evaluated as an operator on the
-/// inertia integrals (which it shares, never copies).
+/// inertia integrals, held through std::shared_ptr<const> (copies of the operator share them).
 class FirstOrderFree : public LinearizedEquations {
  public:
   /// Residual's workspace.

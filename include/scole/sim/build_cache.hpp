@@ -41,7 +41,7 @@ class BuildCache {
   template <class T, class Build>
   std::shared_ptr<const T> Get(const std::string& key, Build&& build) {
     return std::static_pointer_cast<const T>(
-        Find(typeid(T), key, [&build]() -> std::shared_ptr<const void> { return build(); }));
+        FindOrBuild(typeid(T), key, [&build]() -> std::shared_ptr<const void> { return build(); }));
   }
 
   /// Entries found (waits for another thread's build included) and built, so far.
@@ -52,8 +52,8 @@ class BuildCache {
   std::map<std::string, long> builds() const;
 
  private:
-  std::shared_ptr<const void> Find(const std::type_info& type, const std::string& key,
-                                   const std::function<std::shared_ptr<const void>()>& build);
+  std::shared_ptr<const void> FindOrBuild(const std::type_info& type, const std::string& key,
+                                          const std::function<std::shared_ptr<const void>()>& build);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
