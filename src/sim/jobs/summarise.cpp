@@ -46,9 +46,9 @@ void SimulationJson(const Plan& plan, const RunRecord& record, std::chrono::stea
   js["integration_time_s"] = wall - setup;
   js["end_time"] = plan.end_time;
   js["stiffening"] = c.consistent_stiffening ? "consistent" : "conventional";
-  js["solver"]["method"] = c.method;
-  js["solver"]["rtol"] = c.rtol;
-  js["solver"]["atol"] = c.atol;
+  js["solver"]["method"] = NameOf(c.solver.method);
+  js["solver"]["rtol"] = c.solver.rtol;
+  js["solver"]["atol"] = c.solver.atol;
 }
 
 void ManeuverJson(const Plan& plan, const RunRecord& record, io::Json& jm) {
