@@ -106,7 +106,7 @@ TEST(NoAllocation, RightHandSides) {
   for (int i = 0; i < 10; ++i) sode.Rhs(0.1 * i, u, ud);
   EXPECT_EQ(g_allocations.load() - before, 0) << "allocations in the single-axis right-hand side";
   // With the elastic forces of an actuation scheme, as the quasi-modal runs add them
-  // (src/sim/run_linear.cpp): Q_1 = X_q^T H g(t).
+  // (src/sim/jobs/run_linear.cpp): Q_1 = X_q^T H g(t).
   const maneuver::Actuation act(sc, {"distributed", maneuver::SchemeSpec::Type::kDistributed, {}});
   const Mat Hx = qm.X().bottomRows(ii.n).transpose() * act.H();
   Eigen::Matrix<double, 12, 1> g;

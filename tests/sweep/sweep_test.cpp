@@ -245,7 +245,7 @@ TEST(sweep_Cache, TwoThreadsBuildTheModelOnceAndTabulateAsOne) {
     EXPECT_EQ(count, 1) << type << " built more than once";
     if (type.find("BuiltModel") != std::string::npos) models += count;
   }
-  EXPECT_EQ(models, 1) << "the spacecraft and its inertia integrals (sim/job.hpp)";
+  EXPECT_EQ(models, 1) << "the spacecraft and its inertia integrals (sim/jobs/plan.hpp, BuiltModel)";
   EXPECT_GE(builds[2].size(), 4u) << "the model file, the model, the quasi-modal operator, its single-axis matrices";
 }
 

@@ -209,23 +209,33 @@ std::string Report(const Plan& plan, const RunRecord& record, double wall_time) 
 
 namespace {
 
+// The reference maneuver at the record's times.
+struct ReferenceSamples {
+  std::vector<double> angle, rate, accel, moment;
+};
+
+ReferenceSamples SampleReference(const Plan& plan, const std::vector<double>& times) {
+  ReferenceSamples r;
+  for (double t : times) {
+    const maneuver::AxisState a = plan.reference.At(t);
+    r.angle.push_back(a.angle);
+    r.rate.push_back(a.rate);
+    r.accel.push_back(a.accel);
+    r.moment.push_back(a.moment);
+  }
+  return r;
+}
+
 void ReferenceColumns(const Plan& plan, const RunRecord& record, Table& t) {
   const UnitSystem& u = plan.scenario->model.units;
   const bool tr = plan.reference.translation;
   const std::string angle = tr ? u.length : "rad", moment = tr ? u.force : u.force + " " + u.length;
-  Column& time = t.Add("time", "s", "%.6g");
-  Column& theta = t.Add("theta_ref", angle, "%.10g");
-  Column& rate = t.Add("rate_ref", angle + "/s", "%.10g");
-  Column& accel = t.Add("accel_ref", angle + "/s^2", "%.10g");
-  Column& mom = t.Add("moment_ref", moment);
-  for (double ti : record.times) {
-    const maneuver::AxisState a = plan.reference.At(ti);
-    time.values.push_back(ti);
-    theta.values.push_back(a.angle);
-    rate.values.push_back(a.rate);
-    accel.values.push_back(a.accel);
-    mom.values.push_back(a.moment);
-  }
+  const ReferenceSamples r = SampleReference(plan, record.times);
+  t.Add("time", "s", "%.6g").values = record.times;
+  t.Add("theta_ref", angle, "%.10g").values = r.angle;
+  t.Add("rate_ref", angle + "/s", "%.10g").values = r.rate;
+  t.Add("accel_ref", angle + "/s^2", "%.10g").values = r.accel;
+  t.Add("moment_ref", moment).values = r.moment;
 }
 
 // A scheme's history on the record's times: NaN where it was not integrated.
@@ -321,14 +331,12 @@ PlotData PlotDataOf(const Plan& plan, const RunRecord& record, const Analyses& a
   PlotData pd;
   pd.length_unit = plan.scenario->model.units.length;
   pd.force_unit = plan.scenario->model.units.force;
-  for (double t : record.times) {
-    const maneuver::AxisState a = plan.reference.At(t);
-    pd.time.push_back(t);
-    pd.theta.push_back(a.angle);
-    pd.rate.push_back(a.rate);
-    pd.accel.push_back(a.accel);
-    pd.moment.push_back(a.moment);
-  }
+  ReferenceSamples r = SampleReference(plan, record.times);
+  pd.time = record.times;
+  pd.theta = std::move(r.angle);
+  pd.rate = std::move(r.rate);
+  pd.accel = std::move(r.accel);
+  pd.moment = std::move(r.moment);
   for (const SchemeRecord& R : record.schemes) {
     PlotData::Scheme ps;
     ps.scheme = R.name;
