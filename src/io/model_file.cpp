@@ -259,8 +259,12 @@ model::SuspensionSpec ReadSuspension(const YamlReader& s, const model::ModelSpec
 
 }  // namespace
 
-model::ModelSpec LoadModel(const std::string& path) {
-  const YamlReader root = YamlReader::Load(path);
+model::ModelSpec LoadModel(const std::string& path) { return LoadModel(path, ReadModelText(path)); }
+
+std::string ReadModelText(const std::string& path) { return detail::ReadYamlText(path); }
+
+model::ModelSpec LoadModel(const std::string& path, const std::string& text) {
+  const YamlReader root = YamlReader::FromText(path, text);
   root.ExpectMap({"name", "units", "description", "source", "mesh", "points", "sections", "members",
                   "bodies", "rigid_parts", "lumped_masses", "reference_body", "suspension"});
   model::ModelSpec m;

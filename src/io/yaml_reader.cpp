@@ -8,7 +8,7 @@
 
 namespace scole::io::detail {
 
-YAML::Node LoadYamlFile(const std::string& path) {
+std::string ReadYamlText(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError({path, 0, 0}, "", "is a directory, not a file", "", "a YAML file");
@@ -16,13 +16,23 @@ YAML::Node LoadYamlFile(const std::string& path) {
   if (!in) throw InputError({path, 0, 0}, "", "cannot open file", "", "an existing, readable YAML file");
   std::stringstream ss;
   ss << in.rdbuf();
+  return ss.str();
+}
+
+YAML::Node ParseYamlText(const std::string& path, const std::string& text) {
   try {
-    YAML::Node n = YAML::Load(ss.str());
+    YAML::Node n = YAML::Load(text);
     if (!n || n.IsNull()) throw InputError({path, 1, 1}, "", "the file is empty", "", "a YAML map");
     return n;
   } catch (const YAML::Exception& e) {
     throw InputError({path, e.mark.line + 1, e.mark.column + 1}, "", "YAML syntax error: " + e.msg);
   }
+}
+
+YAML::Node LoadYamlFile(const std::string& path) { return ParseYamlText(path, ReadYamlText(path)); }
+
+YamlReader YamlReader::FromText(const std::string& path, const std::string& text) {
+  return YamlReader(ParseYamlText(path, text), path, "", std::make_shared<const std::vector<ConfigOverride>>());
 }
 
 YamlReader YamlReader::Load(const std::string& path, const std::vector<ConfigOverride>& overrides) {

@@ -21,6 +21,8 @@ class YamlReader {
   /// a YAML syntax error or a malformed override. Errors at or below an overridden key name
   /// the override's origin instead of the file's line.
   static YamlReader Load(const std::string& path, const std::vector<ConfigOverride>& overrides = {});
+  /// The same for a file's text already read (`path` names it in messages).
+  static YamlReader FromText(const std::string& path, const std::string& text);
   YamlReader(YAML::Node node, std::string file, std::string path,
              std::shared_ptr<const std::vector<ConfigOverride>> overrides = {})
       : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)),
@@ -82,6 +84,10 @@ class YamlReader {
 
 /// Parses a YAML file (no strictness yet); throws InputError on a missing file or a syntax error.
 YAML::Node LoadYamlFile(const std::string& path);
+/// A YAML file's text; throws InputError when it is a directory or cannot be opened.
+std::string ReadYamlText(const std::string& path);
+/// Parses YAML text read from `path`; throws InputError on a syntax error or an empty file.
+YAML::Node ParseYamlText(const std::string& path, const std::string& text);
 
 /// Sets each override's value in `root` (creating missing maps on the way). Throws InputError
 /// naming the override's origin when a key path runs through a scalar or a list index is out

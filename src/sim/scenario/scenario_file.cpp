@@ -258,12 +258,13 @@ PaperReference LoadReference(const std::string& path, const model::ModelSpec& mo
 void ReadModel(const ConfigNode& mr, Scenario& s, BuildCache* cache) {
   s.model_file = io::ResolvePath(s.file, mr.AsString());
   try {
-    // With a cache: parsed once per model file text (a sweep's cases name the same file).
-    std::ifstream in(s.model_file, std::ios::binary);
-    if (cache && in) {
-      s.model_key = s.model_file + '\n' + std::string(std::istreambuf_iterator<char>(in), {});
+    // With a cache: parsed once per model file text (a sweep's cases name the same file),
+    // the file read once, for the key and the parse.
+    if (cache) {
+      const std::string text = io::ReadModelText(s.model_file);
+      s.model_key = s.model_file + '\n' + text;
       s.model = *cache->Get<model::ModelSpec>(
-          s.model_key, [&] { return std::make_shared<const model::ModelSpec>(io::LoadModel(s.model_file)); });
+          s.model_key, [&] { return std::make_shared<const model::ModelSpec>(io::LoadModel(s.model_file, text)); });
     } else {
       s.model = io::LoadModel(s.model_file);
     }
