@@ -12,16 +12,7 @@
 namespace scole::io {
 namespace {
 
-/// The message of the InputError `f` throws ("" if none).
-template <class F>
-std::string ErrorOf(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::ErrorOf;
 
 TEST(io_ConfigOverride, SplitsAtTheFirstEquals) {
   const ConfigOverride o = ParseSetArgument("maneuver.about=a=b");

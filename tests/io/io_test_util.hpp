@@ -7,7 +7,20 @@
 #include <fstream>
 #include <string>
 
+#include "scole/core/error.hpp"
+
 namespace scole::io::test {
+
+/// The message of the InputError `f` throws ("" if none).
+template <class F>
+std::string ErrorOf(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
 
 inline std::string SourcePath(const std::string& relative) {
   return std::string(SCOLE_SOURCE_DIR) + "/" + relative;

@@ -19,16 +19,7 @@
 namespace scole::io {
 namespace {
 
-/// The message of the InputError `f` throws ("" if none).
-template <class F>
-std::string ErrorOf(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::ErrorOf;
 
 /// SimulationConfig's keys depend on the environment, as in the scenario reader.
 struct SimulationKeys {
