@@ -1,5 +1,6 @@
 #include "scole/io/model_file.hpp"
 
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <set>
@@ -263,8 +264,24 @@ model::ModelSpec LoadModel(const std::string& path) { return LoadModel(path, Rea
 
 std::string ReadModelText(const std::string& path) { return detail::ReadYamlText(path); }
 
-model::ModelSpec LoadModel(const std::string& path, const std::string& text) {
-  const YamlReader root = YamlReader::FromText(path, text);
+model::ModelSpec LoadModel(const std::string& path, const std::string& text) { return LoadModel(path, text, {}); }
+
+std::string ResolvedModelText(const std::string& path, const std::string& text,
+                              const std::vector<ConfigOverride>& overrides) {
+  YAML::Node tree = YamlReader::FromText(path, text, overrides).node();
+  if (tree.IsMap() && tree["rigid_parts"] && tree["rigid_parts"].IsMap()) {
+    YAML::Node urdf = tree["rigid_parts"]["urdf"];
+    if (urdf && urdf.IsScalar())
+      urdf = std::filesystem::absolute(detail::Resolve(path, urdf.Scalar())).lexically_normal().string();
+  }
+  YAML::Emitter e;
+  e << tree;
+  return std::string(e.c_str()) + "\n";
+}
+
+model::ModelSpec LoadModel(const std::string& path, const std::string& text,
+                           const std::vector<ConfigOverride>& overrides) {
+  const YamlReader root = YamlReader::FromText(path, text, overrides);
   root.ExpectMap({"name", "units", "description", "source", "mesh", "points", "sections", "members",
                   "bodies", "rigid_parts", "lumped_masses", "reference_body", "suspension"});
   model::ModelSpec m;

@@ -31,8 +31,11 @@ YAML::Node ParseYamlText(const std::string& path, const std::string& text) {
 
 YAML::Node LoadYamlFile(const std::string& path) { return ParseYamlText(path, ReadYamlText(path)); }
 
-YamlReader YamlReader::FromText(const std::string& path, const std::string& text) {
-  return YamlReader(ParseYamlText(path, text), path, "", std::make_shared<const std::vector<ConfigOverride>>());
+YamlReader YamlReader::FromText(const std::string& path, const std::string& text,
+                                const std::vector<ConfigOverride>& overrides) {
+  YAML::Node n = ParseYamlText(path, text);
+  ApplyOverrides(n, overrides);
+  return YamlReader(n, path, "", std::make_shared<const std::vector<ConfigOverride>>(overrides));
 }
 
 YamlReader YamlReader::Load(const std::string& path, const std::vector<ConfigOverride>& overrides) {
@@ -50,6 +53,9 @@ SourceLocation YamlReader::Locate(const std::string& path, const YAML::Mark& m) 
   if (overrides_)  // the last override of a key is the one that counts
     for (auto it = overrides_->rbegin(); it != overrides_->rend(); ++it)
       if (IsAtOrBelow(path, it->key)) return it->origin;
+  if (m.is_null() && overrides_)  // a map an override created on its way to its key
+    for (auto it = overrides_->rbegin(); it != overrides_->rend(); ++it)
+      if (IsAtOrBelow(it->key, path)) return it->origin;
   if (m.is_null()) return {file_, 0, 0};
   return {file_, m.line + 1, m.column + 1};
 }

@@ -22,7 +22,8 @@ class YamlReader {
   /// the override's origin instead of the file's line.
   static YamlReader Load(const std::string& path, const std::vector<ConfigOverride>& overrides = {});
   /// The same for a file's text already read (`path` names it in messages).
-  static YamlReader FromText(const std::string& path, const std::string& text);
+  static YamlReader FromText(const std::string& path, const std::string& text,
+                             const std::vector<ConfigOverride>& overrides = {});
   YamlReader(YAML::Node node, std::string file, std::string path,
              std::shared_ptr<const std::vector<ConfigOverride>> overrides = {})
       : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)),

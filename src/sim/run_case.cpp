@@ -149,6 +149,8 @@ RunOutcome RunCase(const RunRequest& q) {
       for (const Table& t : job.tables) out.Add(t.name + ".csv", io::CsvText(t));
       for (auto& [name, text] : job.files) out.Add(name, std::move(text));
       if (q.write_config) out.Add("config.yaml", o.config_text);
+      // With model overrides the resolved model, which config.yaml names (PrintScenario).
+      if (!scenario.resolved_model.empty()) out.Add("model.yaml", scenario.resolved_model);
       out.Commit();
       std::error_code ec;
       std::filesystem::remove(std::filesystem::path(q.out_dir) / "error.json", ec);

@@ -112,6 +112,11 @@ if(cli_python)
            COMMAND ${cli_python} ${cli_dir}/check_spinup.py ${sim} ${PROJECT_SOURCE_DIR}/data/configs/krb-spinup.yaml
                    ${cli_work}/spinup)
   set_tests_properties(cli_spinup_three_equations PROPERTIES LABELS "cli" TIMEOUT 600)
+  # --set model.KEY and sweeps over model keys (issue 14)
+  add_test(NAME cli_model_overrides
+           COMMAND ${cli_python} ${cli_dir}/check_model_overrides.py ${sim} ${PROJECT_SOURCE_DIR}/tests/cli/data
+                   ${cli_work}/model_overrides)
+  set_tests_properties(cli_model_overrides PROPERTIES LABELS "cli" TIMEOUT 300)
 endif()
 
 # --- --set, --print-config, error.json, signals, sweeps (issue 5) -----------------------------

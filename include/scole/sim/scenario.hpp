@@ -212,8 +212,14 @@ struct Scenario {
   std::string model_file;  ///< resolved path of the model
   model::ModelSpec model;
   /// The model file's path and text when loaded through a BuildCache (what the structures
-  /// built from the model are keyed on); empty otherwise.
+  /// built from the model are keyed on: with model_overrides, the resolved text); empty otherwise.
   std::string model_key;
+  /// The overrides of model keys (`--set model.sections.mast.EI=1700`, a sweep over a model
+  /// key), with the `model.` removed: applied to the model file's tree before it is read.
+  std::vector<io::ConfigOverride> model_overrides;
+  /// With model_overrides: the resolved model (io::ResolvedModelText), which a run with an
+  /// output directory keeps as DIR/model.yaml and PrintScenario names; else empty.
+  std::string resolved_model;
   EnvironmentConfig environment;
   ModesConfig modes;
   std::optional<PaperReference> reference;
@@ -231,7 +237,9 @@ Scenario LoadScenario(const std::string& path, const std::vector<io::ConfigOverr
                       BuildCache* cache = nullptr);
 
 /// The scenario fully resolved (every default filled in) as a YAML scenario file that reads
-/// back to the same Scenario (--print-config, a sweep case's config.yaml). Paths are absolute.
+/// back to the same Scenario (--print-config, a sweep case's config.yaml). Paths are absolute,
+/// except with model overrides: then `model: model.yaml`, the resolved model beside the
+/// printed file (RunCase writes it), with the overrides listed in a comment.
 std::string PrintScenario(const Scenario& scenario);
 
 }  // namespace scole::sim

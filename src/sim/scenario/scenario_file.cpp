@@ -309,13 +309,15 @@ void ReadModel(const ConfigNode& mr, Scenario& s, BuildCache* cache) {
   try {
     // With a cache: parsed once per model file text (a sweep's cases name the same file),
     // the file read once, for the key and the parse.
+    const std::string text = io::ReadModelText(s.model_file);
+    if (!s.model_overrides.empty()) s.resolved_model = io::ResolvedModelText(s.model_file, text, s.model_overrides);
+    auto load = [&] { return io::LoadModel(s.model_file, text, s.model_overrides); };
     if (cache) {
-      const std::string text = io::ReadModelText(s.model_file);
-      s.model_key = s.model_file + '\n' + text;
-      s.model = *cache->Get<model::ModelSpec>(
-          s.model_key, [&] { return std::make_shared<const model::ModelSpec>(io::LoadModel(s.model_file, text)); });
+      // Keyed on what is read: the file's text, or the resolved model's.
+      s.model_key = s.model_file + '\n' + (s.model_overrides.empty() ? text : s.resolved_model);
+      s.model = *cache->Get<model::ModelSpec>(s.model_key, [&] { return std::make_shared<const model::ModelSpec>(load()); });
     } else {
-      s.model = io::LoadModel(s.model_file);
+      s.model = load();
     }
   } catch (const InputError& e) {
     // A missing model file is the scenario's mistake: say where it was named.
@@ -451,6 +453,12 @@ std::string AbsolutePath(const std::string& p) { return std::filesystem::absolut
 
 void PrintModel(const Scenario& s, YamlWriteArchive& a) {
   std::string path = AbsolutePath(s.model_file);
+  if (!s.model_overrides.empty()) {
+    a.Comment("the model: " + path + " with the overrides");
+    for (const io::ConfigOverride& o : s.model_overrides) a.Comment("  model." + o.key + "=" + o.value);
+    a.Comment("resolved into model.yaml beside this file");
+    path = "model.yaml";
+  }
   a.Visit(Key("model", &path));
 }
 
@@ -548,12 +556,26 @@ void CheckModalOnly(const ConfigNode& root, const Scenario& s) {
 }  // namespace
 
 Scenario LoadScenario(const std::string& path, const std::vector<io::ConfigOverride>& overrides, BuildCache* cache) {
-  const ConfigNode root = ConfigNode::Load(path, overrides);
+  // `model.KEY` overrides change the model file's tree (docs/config.md, "Overrides").
+  Scenario s;
+  s.file = path;
+  std::vector<io::ConfigOverride> own;
+  for (const io::ConfigOverride& o : overrides) {
+    if (io::IsAtOrBelow(o.key, "model") && o.key != "model") {
+      io::ConfigOverride m = o;
+      m.key = o.key.substr(o.key[5] == '.' ? 6 : 5);
+      if (o.key[5] != '.')  // model[0]: the scenario's model is a file name, not a list
+        throw InputError(o.origin, o.key, "the model is a file: its keys are set as model.KEY", o.key,
+                         "model=FILE, or model.KEY.PATH (a key of the model file)");
+      s.model_overrides.push_back(std::move(m));
+    } else {
+      own.push_back(o);
+    }
+  }
+  const ConfigNode root = ConfigNode::Load(path, own);
   std::vector<std::string> keys;
   for (const Section& section : kSections) keys.push_back(section.key);
   root.ExpectMap(keys);
-  Scenario s;
-  s.file = path;
   for (const Section& section : kSections)
     if (section.required || root.Has(section.key)) section.read(root[section.key], s, cache);
   CheckModesLeaveAFlexibleMode(root, s);
