@@ -136,7 +136,14 @@ cli_args(set_wrong_type RC 1 ARGS "${lab_config}|--set|modes.preload=yes"
          STDERR "^scole-sim: error: --set modes.preload=yes: key 'modes.preload': expected a boolean")
 cli_args(set_no_equals RC 1 ARGS "${space_config}|--set|modes.count" STDERR "--set modes.count: expected key.path=value")
 cli_args(set_bad_path RC 1 ARGS "${space_config}|--set|modes..count=3" STDERR "key 'modes..count': malformed key path")
-cli_args(set_through_scalar RC 1 ARGS "${space_config}|--set|model.units=SI" STDERR "'model' is not a map")
+cli_args(set_through_scalar RC 1 ARGS "${space_config}|--set|environment.type.x=1" STDERR "'environment.type' is not a map")
+# Model keys (issue 14): checked as in the model file, the error naming the override.
+cli_args(set_model_bad_value RC 1 ARGS "${space_config}|--set|model.sections.mast.EI=0"
+         STDERR "^scole-sim: error: --set model.sections.mast.EI=0: key 'sections.mast.EI': must be positive")
+cli_args(set_model_unknown_key RC 1 ARGS "${space_config}|--set|model.sectionz.mast.EI=1"
+         STDERR "^scole-sim: error: --set model.sectionz.mast.EI=1: key 'sectionz': unknown key")
+cli_args(set_model_index RC 1 ARGS "${space_config}|--set|model[0]=x"
+         STDERR "key 'model\\[0\\]': the model is a file: its keys are set as model.KEY")
 cli_args(set_bad_index RC 1 ARGS "${PROJECT_SOURCE_DIR}/data/configs/scole-roll30-table.yaml|--set|maneuver.table[9][1]=3"
          STDERR "key 'maneuver.table\\[9\\]\\[1\\]': list index out of range")
 cli_args(set_missing RC 1 ARGS "${space_config}|--set" STDERR "--set needs KEY.PATH=VALUE")
