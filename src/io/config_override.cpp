@@ -2,6 +2,7 @@
 // before the strict parse.
 #include "scole/io/config_override.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <variant>
 
@@ -11,8 +12,12 @@ namespace scole::io {
 
 namespace {
 
-/// One step of a key path: a map key or a list index.
-using PathStep = std::variant<std::string, std::size_t>;
+/// A list element chosen by its `name` key (`members[boom_a]`).
+struct ByName {
+  std::string name;
+};
+/// One step of a key path: a map key, a list index, or a list element by name.
+using PathStep = std::variant<std::string, std::size_t, ByName>;
 
 [[noreturn]] void Bad(const ConfigOverride& o, const std::string& message, const std::string& value,
                       const std::string& allowed) {
@@ -23,7 +28,8 @@ bool IsNameChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || 
 
 /// `a.b[2][0].c` -> a, b, 2, 0, c.
 std::vector<PathStep> ParseKeyPath(const ConfigOverride& o) {
-  constexpr const char* kAllowed = "map keys joined by '.', list elements as [i] (e.g. maneuver.table[1][0])";
+  constexpr const char* kAllowed =
+      "map keys joined by '.', list elements as [i] or [name] (e.g. maneuver.table[1][0], model.members[mast].elements)";
   std::vector<PathStep> steps;
   const std::string& k = o.key;
   std::size_t i = 0;
@@ -31,10 +37,15 @@ std::vector<PathStep> ParseKeyPath(const ConfigOverride& o) {
     if (!steps.empty()) {
       if (k[i] == '[') {
         const std::size_t close = k.find(']', i);
-        const std::string digits = close == std::string::npos ? "" : k.substr(i + 1, close - i - 1);
-        if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9)
+        const std::string inside = close == std::string::npos ? "" : k.substr(i + 1, close - i - 1);
+        const bool digits = !inside.empty() && inside.find_first_not_of("0123456789") == std::string::npos;
+        const bool name = !inside.empty() && std::all_of(inside.begin(), inside.end(), IsNameChar) && !digits;
+        if ((!digits && !name) || inside.size() > 100 || (digits && inside.size() > 9))
           Bad(o, "malformed list index in the key path", k, kAllowed);
-        steps.emplace_back(static_cast<std::size_t>(std::stoul(digits)));
+        if (digits)
+          steps.emplace_back(static_cast<std::size_t>(std::stoul(inside)));
+        else
+          steps.emplace_back(ByName{inside});
         i = close + 1;
         continue;
       }
@@ -66,6 +77,8 @@ std::string Prefix(const std::vector<PathStep>& steps, std::size_t n) {
     if (const auto* name = std::get_if<std::string>(&steps[i])) {
       if (!s.empty()) s += '.';
       s += *name;
+    } else if (const auto* by = std::get_if<ByName>(&steps[i])) {
+      s += '[' + by->name + ']';
     } else {
       s += '[';
       s += std::to_string(std::get<std::size_t>(steps[i]));
@@ -73,6 +86,46 @@ std::string Prefix(const std::vector<PathStep>& steps, std::size_t n) {
     }
   }
   return s;
+}
+
+/// The list index that steps[i] (of the list `node`) names: [i] itself, [name] the element
+/// whose `name` is that.
+std::size_t IndexOf(const YAML::Node& node, const std::vector<PathStep>& steps, std::size_t i, const ConfigOverride& o) {
+  const auto* by = std::get_if<ByName>(&steps[i]);
+  if (!by) return std::get<std::size_t>(steps[i]);
+  std::string names;
+  for (std::size_t j = 0; j < node.size(); ++j) {
+    const YAML::Node n = node[j].IsMap() ? node[j]["name"] : YAML::Node();
+    if (!n || !n.IsScalar()) continue;
+    if (n.Scalar() == by->name) return j;
+    names += (names.empty() ? "" : ", ") + n.Scalar();
+  }
+  Bad(o, "no element of '" + Prefix(steps, i) + "' has this name", by->name,
+      names.empty() ? "[i] (the list's elements have no names)" : "[i], or the name of an element: " + names);
+}
+
+/// The override with its [name] steps replaced by the indices they name in `root` (the key
+/// error messages are located by).
+ConfigOverride Indexed(const YAML::Node& root, const std::vector<PathStep>& steps, const ConfigOverride& o) {
+  ConfigOverride r = o;
+  std::vector<PathStep> indexed = steps;
+  // A walk that only reads (YAML::Node::operator= would assign through the handle: reset).
+  YAML::Node node;
+  node.reset(root);
+  for (std::size_t i = 0; i < steps.size() && node; ++i) {
+    if (const auto* name = std::get_if<std::string>(&steps[i])) {
+      if (!node.IsMap() || !node[*name]) break;
+      node.reset(node[*name]);
+    } else {
+      if (!node.IsSequence()) break;
+      const std::size_t index = IndexOf(node, steps, i, o);
+      indexed[i] = index;
+      if (index >= node.size()) break;
+      node.reset(node[index]);
+    }
+  }
+  r.key = Prefix(indexed, indexed.size());
+  return r;
 }
 
 /// Sets steps[i..] below `node` to `value`. `node` is a handle: copies refer to the same tree.
@@ -91,9 +144,9 @@ void SetAt(YAML::Node node, const std::vector<PathStep>& steps, std::size_t i, c
     SetAt(node[*name], steps, i + 1, value, o);
     return;
   }
-  const std::size_t index = std::get<std::size_t>(steps[i]);
   if (!node.IsSequence())
     Bad(o, "'" + Prefix(steps, i) + "' is not a list", o.key, "[i] only after a list");
+  const std::size_t index = IndexOf(node, steps, i, o);
   if (index >= node.size())
     Bad(o, "list index out of range", std::to_string(index),
         "0 to " + std::to_string(static_cast<long>(node.size()) - 1));
@@ -121,8 +174,14 @@ ConfigOverride ParseSetArgument(const std::string& argument) {
 
 namespace detail {
 
-void ApplyOverrides(YAML::Node root, const std::vector<ConfigOverride>& overrides) {
-  for (const ConfigOverride& o : overrides) SetAt(root, ParseKeyPath(o), 0, ParseValue(o), o);
+std::vector<ConfigOverride> ApplyOverrides(YAML::Node root, const std::vector<ConfigOverride>& overrides) {
+  std::vector<ConfigOverride> applied;
+  for (const ConfigOverride& o : overrides) {
+    const std::vector<PathStep> steps = ParseKeyPath(o);
+    applied.push_back(Indexed(root, steps, o));  // before: a later override may rename an element
+    SetAt(root, steps, 0, ParseValue(o), o);
+  }
+  return applied;
 }
 
 }  // namespace detail

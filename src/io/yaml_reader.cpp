@@ -34,14 +34,12 @@ YAML::Node LoadYamlFile(const std::string& path) { return ParseYamlText(path, Re
 YamlReader YamlReader::FromText(const std::string& path, const std::string& text,
                                 const std::vector<ConfigOverride>& overrides) {
   YAML::Node n = ParseYamlText(path, text);
-  ApplyOverrides(n, overrides);
-  return YamlReader(n, path, "", std::make_shared<const std::vector<ConfigOverride>>(overrides));
+  return YamlReader(n, path, "", std::make_shared<const std::vector<ConfigOverride>>(ApplyOverrides(n, overrides)));
 }
 
 YamlReader YamlReader::Load(const std::string& path, const std::vector<ConfigOverride>& overrides) {
   YAML::Node n = LoadYamlFile(path);
-  ApplyOverrides(n, overrides);
-  return YamlReader(n, path, "", std::make_shared<const std::vector<ConfigOverride>>(overrides));
+  return YamlReader(n, path, "", std::make_shared<const std::vector<ConfigOverride>>(ApplyOverrides(n, overrides)));
 }
 
 bool IsAtOrBelow(const std::string& path, const std::string& key) {

@@ -92,8 +92,9 @@ YAML::Node ParseYamlText(const std::string& path, const std::string& text);
 
 /// Sets each override's value in `root` (creating missing maps on the way). Throws InputError
 /// naming the override's origin when a key path runs through a scalar or a list index is out
-/// of range, or the value is not valid YAML.
-void ApplyOverrides(YAML::Node root, const std::vector<ConfigOverride>& overrides);
+/// of range, a list element has no such name, or the value is not valid YAML. Returns the
+/// overrides with their [name] steps as indices (what errors below them are located by).
+std::vector<ConfigOverride> ApplyOverrides(YAML::Node root, const std::vector<ConfigOverride>& overrides);
 
 /// True when `path` is `key` or lies below it (`key.x`, `key[0]`).
 bool IsAtOrBelow(const std::string& path, const std::string& key);

@@ -25,7 +25,7 @@ TEST(io_ConfigOverride, SplitsAtTheFirstEquals) {
 }
 
 TEST(io_ConfigOverride, MalformedArgumentsNameSet) {
-  for (const char* bad : {"a.", ".a", "a..b", "a[", "a[x]", "[0]=1", "a[0=1", "=1", "a b=1"}) {
+  for (const char* bad : {"a.", ".a", "a..b", "a[", "a[x.y]", "a[]", "[0]=1", "a[0=1", "=1", "a b=1"}) {
     const std::string arg = std::string(bad).find('=') == std::string::npos ? std::string(bad) + "=1" : bad;
     EXPECT_EQ(ErrorOf([&] { ParseSetArgument(arg); }).rfind("--set " + arg + ": ", 0), 0u) << arg;
   }
@@ -63,9 +63,31 @@ TEST_F(io_ScenarioOverride, ErrorsAtOrBelowTheKeyNameTheOverride) {
   EXPECT_EQ(ErrorWith({"maneuver.tabel=1"}).rfind("--set maneuver.tabel=1: key 'maneuver.tabel': unknown key", 0), 0u);
   EXPECT_NE(ErrorWith({"maneuver.table[7][0]=1"}).find("list index out of range (got '7'; allowed: 0 to 4)"),
             std::string::npos);
-  EXPECT_NE(ErrorWith({"model.x=1"}).find("'model' is not a map"), std::string::npos);
+  // model.KEY is a key of the model file (issue 14), checked there.
+  EXPECT_EQ(ErrorWith({"model.x=1"}).rfind("--set model.x=1: key 'x': unknown key", 0), 0u);
   EXPECT_NE(ErrorWith({"maneuver.table[0]=1"}).find("--set maneuver.table[0]=1: key 'maneuver.table[0]': expected a list"),
             std::string::npos);
+}
+
+TEST_F(io_ScenarioOverride, ListElementsByName) {
+  // [name] selects the element whose `name` is that, in the scenario and in the model file.
+  const sim::Scenario s = sim::LoadScenario(test::SourcePath("data/configs/scole-roll30-actuators.yaml"),
+                                            {ParseSetArgument("actuation.schemes[distributed].type=distributed_rigid"),
+                                             ParseSetArgument("model.members[mast_lower].elements=3"),
+                                             ParseSetArgument("model.lumped_masses[mast_extra].mass=0.5")});
+  EXPECT_EQ(s.actuation.schemes[2].type, maneuver::SchemeSpec::Type::kDistributedRigid);
+  EXPECT_EQ(s.model.members[1].elements, 3);
+  EXPECT_EQ(s.model.lumped_masses[3].mass, 0.5);
+  EXPECT_NE(s.resolved_model.find("mass: 0.5"), std::string::npos);
+  // A name no element has: the names there are, from the override.
+  EXPECT_EQ(ErrorWith({"model.members[mast].elements=3"})
+                .rfind("--set model.members[mast].elements=3: key 'members[mast].elements': no element of 'members' has "
+                       "this name (got 'mast'; allowed: [i], or the name of an element: mast_upper, mast_lower",
+                       0),
+            0u);
+  // Errors below a named element are located at the override, as for [i].
+  EXPECT_EQ(ErrorWith({"model.members[mast_lower].elements=0"}).rfind("--set model.members[mast_lower].elements=0: ", 0),
+            0u);
 }
 
 TEST_F(io_ScenarioOverride, OtherKeysKeepTheirFileLocation) {
