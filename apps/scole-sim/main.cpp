@@ -37,7 +37,7 @@ values; with one, the maneuver and the equations of motion integrated with CVODE
   --set K=V       override one value of CONFIG before it is read (repeatable), e.g.
                   --set maneuver.max_moment=20 --set simulation.solver.method=bdf
   --print-config  print the resolved scenario (defaults filled in) as YAML and exit
-  --quiet, -q     print nothing but errors (and no progress bar)
+  --quiet, -q     print nothing but errors and warnings (and no progress bar)
   --help, -h      this text
   --version       the program's version
 
@@ -48,7 +48,9 @@ cases are recorded, the sweep goes on. Under 'mpiexec -n N' the cases are spread
   --resume        skip cases whose summary.json exists and whose config.yaml is unchanged
   --set K=V       override a value of the base scenario in every case (before the case's own)
 
-exit codes: 0 ok, 1 bad input (file:line:column, key, value, what is allowed),
+exit codes: 0 ok (every result written; a picture that could not be drawn, or a trap in the
+              scenario, is a 'scole-sim: warning:' on stderr and in summary.json 'warnings'),
+            1 bad input (file:line:column, key, value, what is allowed),
             2 numerical failure (solver flag and last good time), 128+N stopped by signal N
 )";
 
@@ -178,6 +180,7 @@ int RunScenario(const std::vector<std::string>& args) {
         if (!a.quiet) std::cout << o.report;
         if (!a.quiet)
           for (const std::string& note : o.notes) std::cerr << "scole-sim: note: " << note << "\n";
+        for (const std::string& w : o.warnings) std::cerr << "scole-sim: warning: " << w << "\n";
         break;
       case RunStatus::kInputError: std::cerr << "scole-sim: error: " << o.message << "\n"; break;
       case RunStatus::kNumericalFailure: std::cerr << "scole-sim: numerical failure: " << o.message << "\n"; break;
@@ -274,6 +277,9 @@ int RunSweep(const std::vector<std::string>& args, int* argc, char*** argv) {
     std::cerr << "scole-sim: error: " << e.what() << "\n";
     return 1;
   }
+  for (const auto& r : all)
+    if (!r.warnings.empty())
+      std::cerr << "scole-sim: warning: " << scole::sweep::CaseDirName(r.id) << ": " << r.warnings << "\n";
   for (const auto& k : scole::sweep::MissingReportKeys(spec, all))
     std::cerr << "scole-sim: warning: report key '" << k << "' is in no case's summary.json (docs/results.md)\n";
   if (!a.quiet)

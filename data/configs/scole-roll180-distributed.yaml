@@ -17,7 +17,7 @@ maneuver:
   about: B
 actuation:
   schemes:
-    - {name: shuttle, type: shuttle}
+    - {name: shuttle, type: reference_body}
     - {name: distributed, type: distributed}
     - {name: distributed_tangential, type: distributed_tangential}
 simulation:

@@ -29,10 +29,10 @@ maneuver:
   about: B
 actuation:
   schemes:
-    - {name: shuttle, type: shuttle}
+    - {name: shuttle, type: reference_body}
     - name: ten_actuators
       type: discrete
-      shuttle_actuators: true          # forces along x0, y0, z0 at O and moments about them
+      body_actuators: true             # forces along x0, y0, z0 at O and moments about them
       actuators:
         - {name: mast_end_y, point: T, force: y}
         - {name: mast_end_z, point: T, force: z}

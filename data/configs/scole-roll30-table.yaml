@@ -15,6 +15,7 @@ maneuver:
     - [2.0, 15.0]
     - [3.0, 27.0]
     - [4.0, 30.0]
+  after: rest       # braked to rest at the last row (4 s) and held to the end of the run (6 s)
 simulation:
   equations: quasi_modal
   modes: 20

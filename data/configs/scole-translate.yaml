@@ -16,7 +16,7 @@ maneuver:
   actuator_rate: 10         # 1/s
 actuation:
   schemes:
-    - {name: shuttle, type: shuttle}
+    - {name: shuttle, type: reference_body}
     - {name: distributed, type: distributed}
 simulation:
   equations: quasi_modal     # first_order: full FE order (slower: use bdf, rtol 1e-6; max_order auto is 2)

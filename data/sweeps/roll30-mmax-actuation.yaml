@@ -10,8 +10,8 @@ parameters:
     values: [10, 20, 40]            # lb ft
   - key: actuation.schemes
     values:
-      - [{name: shuttle, type: shuttle}]
-      - [{name: ten_actuators, type: discrete, shuttle_actuators: true,
+      - [{name: shuttle, type: reference_body}]
+      - [{name: ten_actuators, type: discrete, body_actuators: true,
           actuators: [{point: T, force: y}, {point: T, force: z}, {point: H, force: y}, {point: H, force: z}]}]
       - [{name: distributed, type: distributed}]
 cases:

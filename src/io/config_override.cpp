@@ -50,10 +50,19 @@ std::vector<PathStep> ParseKeyPath(const ConfigOverride& o) {
   return steps;
 }
 
+/// `null` or `~`: the override removes its key (docs/config.md, "Overrides").
+bool RemovesKey(const ConfigOverride& o) {
+  const std::size_t a = o.value.find_first_not_of(" \t"), b = o.value.find_last_not_of(" \t");
+  const std::string v = a == std::string::npos ? "" : o.value.substr(a, b - a + 1);
+  return v == "null" || v == "~";
+}
+
 YAML::Node ParseValue(const ConfigOverride& o) {
+  if (RemovesKey(o)) return YAML::Node();
   try {
     YAML::Node v = YAML::Load(o.value);
-    if (!v || v.IsNull()) Bad(o, "empty value", o.value, "a YAML value (number, word, [list], {map})");
+    if (!v || v.IsNull())
+      Bad(o, "empty value", o.value, "a YAML value (number, word, [list], {map}), or null to remove the key");
     return v;
   } catch (const YAML::Exception& e) {
     Bad(o, "the value is not valid YAML: " + e.msg, o.value, "a YAML value (number, word, [list], {map})");
@@ -73,6 +82,28 @@ std::string Prefix(const std::vector<PathStep>& steps, std::size_t n) {
     }
   }
   return s;
+}
+
+/// Removes the map key steps[i..] below `node` (an override with the value null); the key must
+/// be there (a misspelt key is an error, not a silent no-op).
+void RemoveAt(YAML::Node node, const std::vector<PathStep>& steps, std::size_t i, const ConfigOverride& o) {
+  const bool last = i + 1 == steps.size();
+  const std::string here = Prefix(steps, i + 1);
+  if (const auto* name = std::get_if<std::string>(&steps[i])) {
+    if (!node.IsMap() || !node[*name])
+      Bad(o, "nothing to remove: '" + here + "' is not in the scenario", o.key, "a key the scenario has");
+    if (last) {
+      node.remove(*name);
+      return;
+    }
+    RemoveAt(node[*name], steps, i + 1, o);
+    return;
+  }
+  const std::size_t index = std::get<std::size_t>(steps[i]);
+  if (last) Bad(o, "a list element cannot be removed", o.key, "a map key (null removes it)");
+  if (!node.IsSequence() || index >= node.size())
+    Bad(o, "nothing to remove: '" + here + "' is not in the scenario", o.key, "a key the scenario has");
+  RemoveAt(node[index], steps, i + 1, o);
 }
 
 /// Sets steps[i..] below `node` to `value`. `node` is a handle: copies refer to the same tree.
@@ -122,7 +153,12 @@ ConfigOverride ParseSetArgument(const std::string& argument) {
 namespace detail {
 
 void ApplyOverrides(YAML::Node root, const std::vector<ConfigOverride>& overrides) {
-  for (const ConfigOverride& o : overrides) SetAt(root, ParseKeyPath(o), 0, ParseValue(o), o);
+  for (const ConfigOverride& o : overrides) {
+    if (RemovesKey(o))
+      RemoveAt(root, ParseKeyPath(o), 0, o);
+    else
+      SetAt(root, ParseKeyPath(o), 0, ParseValue(o), o);
+  }
 }
 
 }  // namespace detail

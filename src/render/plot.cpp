@@ -228,9 +228,12 @@ std::string PlotPng(const Figure& figure) {
   figure.Validate();
   // PLplot's cairo device writes files only: it draws into a fresh temporary file (the one
   // place a plot touches the disk), whose bytes are returned.
-  std::string temp = (std::filesystem::temp_directory_path() / "scole-plot-XXXXXX").string();
+  std::error_code ec;  // TMPDIR naming no directory: a picture failure, not a crash
+  const std::filesystem::path dir = std::filesystem::temp_directory_path(ec);
+  if (ec) throw NumericalError("PLplot: no temporary directory for the plot (TMPDIR): " + ec.message(), "mkstemp");
+  std::string temp = (dir / "scole-plot-XXXXXX").string();
   const int fd = mkstemp(temp.data());
-  if (fd < 0) throw InputError({temp}, "", "cannot create a temporary file for the plot");
+  if (fd < 0) throw NumericalError("PLplot: cannot create a temporary file for the plot: " + temp, "mkstemp");
   close(fd);
   std::string bytes;
   try {

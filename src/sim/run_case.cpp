@@ -54,7 +54,7 @@ namespace {
 struct JobOutput {
   io::Json summary;
   std::string summary_text, report;
-  std::vector<std::string> notes;
+  std::vector<std::string> notes, warnings;
   std::vector<Table> tables;
   std::vector<std::pair<std::string, std::string>> files;
 };
@@ -73,6 +73,7 @@ JobOutput RunJob(const Scenario& scenario, const ProgressFn& progress, const std
     o.files = std::move(r.files);  // matrices, pictures
     o.report = std::move(r.report);
     o.notes = std::move(r.notes);
+    o.warnings = std::move(r.warnings);
   } else {
     ModalJobResult r = RunModalJob(scenario);
     if (stop && stop->load() != 0) throw Interrupted();
@@ -81,6 +82,7 @@ JobOutput RunJob(const Scenario& scenario, const ProgressFn& progress, const std
     o.files = std::move(r.files);  // mode pictures
     o.report = std::move(r.report);
     o.notes = std::move(r.notes);
+    o.warnings = std::move(r.warnings);
   }
   o.summary_text = o.summary.Dump();
   return o;
@@ -156,6 +158,7 @@ RunOutcome RunCase(const RunRequest& q) {
     o.summary = std::move(job.summary);
     o.report = std::move(job.report);
     o.notes = std::move(job.notes);
+    o.warnings = std::move(job.warnings);
     return finish(RunStatus::kOk);
   } catch (const Interrupted&) {
     return finish(RunStatus::kInterrupted);

@@ -3,9 +3,9 @@
 // Cases run in-process, one scenario at a time per thread: the jobs share nothing mutable
 // (what they build from the model is immutable and comes from one build cache for the
 // process, sim/build_cache.hpp; each has its own workspaces, CVODE context and outputs), so
-// threads are safe and a case costs only its job. Pictures are the exception (PLplot and the OSMesa renderer are not
-// thread-safe): a sweep whose base or cases have an `output` section runs its cases one at a
-// time (docs/config.md, "Sweeps").
+// threads are safe and a case costs only its job. Pictures too: the render module holds its
+// own locks around the calls into PLplot and OSMesa (their state is global), so cases with
+// pictures integrate in parallel and only their drawing takes turns (docs/config.md, "Sweeps").
 #include "scole/sweep/sweep_runner.hpp"
 
 
@@ -61,39 +61,98 @@ std::optional<io::Json> FinishedSummary(const fs::path& dir, const std::string& 
   }
 }
 
+/// summary.json's `warnings`, joined by "; " (a table cell).
+std::string Warnings(const io::Json& summary) {
+  std::string w;
+  for (int i = 0;; ++i) {
+    const io::Json* item = summary.Find("warnings[" + std::to_string(i) + "]");
+    if (!item) return w;
+    w += (w.empty() ? "" : "; ") + item->Text();
+  }
+}
+
+/// The first line where two configurations differ, comment lines skipped (the headers say
+/// how the text was made): "config.yaml line N: 'a' -> 'b'", N the line in `before` (a missing
+/// line is empty).
+std::string FirstDifference(const std::string& before, const std::string& now) {
+  std::istringstream a(before), b(now);
+  std::string la, lb;
+  int line = 0;
+  auto next = [](std::istringstream& in, std::string& text, int* count) {
+    while (std::getline(in, text)) {
+      if (count) ++*count;
+      if (text.rfind('#', 0) != 0) return true;
+    }
+    text.clear();
+    return false;
+  };
+  for (;;) {
+    const bool more_a = next(a, la, &line), more_b = next(b, lb, nullptr);
+    if (!more_a && !more_b) return "the same configuration";
+    if (la != lb) return "config.yaml line " + std::to_string(line) + ": '" + la + "' -> '" + lb + "'";
+  }
+}
+
+/// Why a failed run left the earlier finished results in `dir`, naming how its configuration
+/// differs from the one that failed (`config_text`, empty when even the YAML did not read).
+std::string KeptResults(const fs::path& dir, const std::string& config_text) {
+  const auto before = ReadFile(dir / "config.yaml");
+  return "; " + dir.string() + " keeps the finished results of the earlier run (" +
+         (before ? FirstDifference(*before, config_text) : std::string("its config.yaml is missing")) +
+         "): a failure never replaces them";
+}
+
 struct Runner {
   const SweepSpec& spec;
   const SweepOptions& options;
-  std::mutex pictures;  // PLplot and OSMesa are not thread-safe: one picture-making case at a time
 
   CaseResult Run(const SweepCase& c, sim::BuildCache& cache) {
     CaseResult r;
     r.id = c.id;
     const fs::path dir = fs::path(options.out_dir) / CaseDirName(c.id);
-    if (options.resume) {
-      if (const auto summary =
-              FinishedSummary(dir, sim::CaseConfigText(spec.base, CaseOverrides(spec, c), &cache), options.hdf5)) {
-        r.resumed = true;
-        r.values = ReportValues(*summary, spec.report);
-        return r;
-      }
-    }
-    std::error_code ec;
-    fs::remove_all(dir, ec);  // a case directory holds one run's results, never two runs' mixed
     sim::RunRequest q;
     q.config = spec.base;
     q.overrides = CaseOverrides(spec, c);
-    q.out_dir = dir.string();
     q.write_config = true;
     q.hdf5 = options.hdf5;
     q.stop = options.stop;
     q.cache = &cache;
-    std::unique_lock<std::mutex> lock(pictures, std::defer_lock);
-    if (spec.pictures) lock.lock();
-    const sim::RunOutcome o = sim::RunCase(q);
+    std::error_code ec;
+    const bool finished = fs::exists(dir / "summary.json", ec);
+    if (finished && options.resume) {
+      if (const auto summary =
+              FinishedSummary(dir, sim::CaseConfigText(spec.base, q.overrides, &cache), options.hdf5)) {
+        r.resumed = true;
+        r.values = ReportValues(*summary, spec.report);
+        r.warnings = Warnings(*summary);
+        return r;
+      }
+    }
+    // Finished results are replaced only by a successful run: the case runs beside them (a
+    // hidden sibling, renamed into place on success) and a failure leaves them as they were.
+    std::string hidden = ".";  // appended, not "." + name (GCC 12's -Wrestrict false alarm)
+    hidden += CaseDirName(c.id);
+    hidden += ".rerun";
+    const fs::path target = finished ? fs::path(options.out_dir) / hidden : dir;
+    fs::remove_all(target, ec);  // a case directory holds one run's results, never two runs' mixed
+    q.out_dir = target.string();
+    sim::RunOutcome o = sim::RunCase(q);
+    if (finished && o.status == sim::RunStatus::kOk) {
+      fs::remove_all(dir, ec);
+      fs::rename(target, dir, ec);
+      if (ec) {
+        o.status = sim::RunStatus::kInputError;
+        o.message = "cannot move the case's results from " + target.string() + " to " + dir.string() + ": " + ec.message();
+      }
+    } else if (finished) {
+      fs::remove_all(target, ec);
+    }
     r.status = o.status;
     r.message = o.message;
+    if (finished && o.status != sim::RunStatus::kOk && o.status != sim::RunStatus::kInterrupted)
+      r.message += KeptResults(dir, o.config_text);
     r.wall_time = o.wall_time;
+    for (const std::string& w : o.warnings) r.warnings += (r.warnings.empty() ? "" : "; ") + w;
     r.values = o.status == sim::RunStatus::kOk ? ReportValues(o.summary, spec.report)
                                                : std::vector<std::string>(spec.report.size());
     return r;
@@ -148,7 +207,7 @@ std::vector<CaseResult> RunSweepCases(const SweepSpec& spec, const SweepOptions&
   };
   const int total = options.source ? n : static_cast<int>(mine.size());
   std::vector<std::optional<CaseResult>> slots(spec.cases.size());
-  Runner runner{spec, options, {}};
+  Runner runner{spec, options};
   std::mutex done_lock;
   int done = 0;
   std::exception_ptr bug;  // the first unexpected exception of a worker, rethrown after the join
@@ -203,6 +262,7 @@ std::string SweepTable(const SweepSpec& spec, const std::vector<CaseResult>& res
   cell("status");
   for (const auto& k : spec.report) cell(k);
   cell("message");
+  cell("warnings");
   cell("wall_time [s]");
   t += '\n';
   for (const auto& r : results) {
@@ -216,6 +276,7 @@ std::string SweepTable(const SweepSpec& spec, const std::vector<CaseResult>& res
     cell(sim::ToString(r.status));
     for (const auto& v : r.values) cell(v);
     cell(r.message);
+    cell(r.warnings);
     char time[32] = "";
     if (!r.resumed) std::snprintf(time, sizeof time, "%.4f", r.wall_time);
     cell(time);
@@ -266,7 +327,7 @@ std::string EncodeResults(const std::vector<CaseResult>& results) {
     char time[40];
     std::snprintf(time, sizeof time, "%.17g", r.wall_time);
     out += std::to_string(r.id) + kSep + std::to_string(static_cast<int>(r.status)) + kSep +
-           (r.resumed ? "1" : "0") + kSep + time + kSep + Escape(r.message);
+           (r.resumed ? "1" : "0") + kSep + time + kSep + Escape(r.message) + kSep + Escape(r.warnings);
     for (const auto& v : r.values) out += kSep + Escape(v);
     out += '\n';
   }
@@ -285,14 +346,15 @@ std::vector<CaseResult> DecodeResults(const std::string& text) {
         f.push_back(line.substr(start, i - start));
         start = i + 1;
       }
-    if (f.size() < 5) continue;
+    if (f.size() < 6) continue;
     CaseResult r;
     r.id = std::stoi(f[0]);
     r.status = static_cast<sim::RunStatus>(std::stoi(f[1]));
     r.resumed = f[2] == "1";
     r.wall_time = std::stod(f[3]);
     r.message = Unescape(f[4]);
-    for (std::size_t i = 5; i < f.size(); ++i) r.values.push_back(Unescape(f[i]));
+    r.warnings = Unescape(f[5]);
+    for (std::size_t i = 6; i < f.size(); ++i) r.values.push_back(Unescape(f[i]));
     results.push_back(std::move(r));
   }
   return results;

@@ -212,6 +212,12 @@ else()
   message(STATUS "tests/cli: no MPI: cli_sweep_mpi is not built")
 endif()
 
+# Runs that never lose a result; --set KEY=null; the traps' warnings; neutral names (issue 14).
+add_test(NAME cli_robust
+         COMMAND ${cli_python} ${cli_dir}/check_robust.py ${sim} ${PROJECT_SOURCE_DIR}/data/configs ${cli_dir}/data
+                 ${cli_work}/robust)
+set_tests_properties(cli_robust PROPERTIES LABELS "cli" TIMEOUT 300)
+
 # --hdf5: results.h5 beside the CSVs (its content: tests/io/hdf5_test.cpp).
 if(SCOLE_HAVE_HDF5)
   add_test(NAME cli_hdf5

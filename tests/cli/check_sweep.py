@@ -3,7 +3,8 @@
 directory holds its config.yaml and either its results or error.json, each case's results
 equal a standalone run of its config.yaml (byte for byte: the shared model cache), --resume runs no
 finished case again (summary.json's mtime unchanged) but re-runs a case whose config changed,
-and a second run gives the same table (seeded draws). With --mpi, the same sweep under
+a second run gives the same table (seeded draws), and a re-run that fails keeps the finished
+results (issue 14). With --mpi, the same sweep under
 mpiexec with two ranks gives the same table as -j 2 (timings excluded).
 
 usage: check_sweep.py SCOLE_SIM WORK SWEEP STATUSES [--mpi MPIEXEC ARG ...]
@@ -139,7 +140,27 @@ def main(argv):
         run([sim, "sweep", sweep, "-q", "-o", c])
         if without_timing(table(c)) != without_timing(rows):
             problems.append("a second run of the sweep gives another table")
+        check_failure_keeps_results(sim, sweep, c, rows, problems)
     return finish(problems, work)
+
+
+def check_failure_keeps_results(sim, sweep, out, rows, problems):
+    """Issue 14: the sweep run again into the same DIR with an override that breaks every case
+    (a misspelt key) fails every case, but replaces no finished result with error.json: each
+    case directory is as it was, and the row names the directory and the first difference."""
+    before = mtimes(out, rows)
+    run([sim, "sweep", sweep, "-q", "-o", out, "--set", "simulation.output_stp=0.05"])
+    failed = table(out)
+    if any(r["status"] != "input_error" for r in failed):
+        problems.append(f"a bad --set: statuses {[r['status'] for r in failed]}, expected input_error throughout")
+    if mtimes(out, rows) != before:
+        problems.append("a failing re-run replaced finished results")
+    for r in failed:
+        if r["case"] in before and "keeps the finished results of the earlier run" not in r["message"]:
+            problems.append(f"{r['case']}: the message does not say the results are kept: {r['message']}")
+        if r["case"] in before and "config.yaml line" not in r["message"]:
+            problems.append(f"{r['case']}: the message names no difference: {r['message']}")
+    check_case_dirs(out, rows, problems)  # the same files as before: no error.json beside them
 
 
 if __name__ == "__main__":

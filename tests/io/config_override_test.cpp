@@ -68,6 +68,23 @@ TEST_F(io_ScenarioOverride, ErrorsAtOrBelowTheKeyNameTheOverride) {
             std::string::npos);
 }
 
+// Issue 14: the value null removes a key (a whole section), which must be there.
+TEST_F(io_ScenarioOverride, NullRemovesAKey) {
+  const sim::Scenario with = sim::LoadScenario(Scenario(), {ParseSetArgument("output.plots=true")});
+  ASSERT_TRUE(with.pictures.has_value());  // the map was created
+  const sim::Scenario without = sim::LoadScenario(
+      Scenario(), {ParseSetArgument("output.plots=true"), ParseSetArgument("output=null")});
+  EXPECT_FALSE(without.pictures.has_value());
+  const sim::Scenario rest = sim::LoadScenario(Scenario(), {ParseSetArgument("simulation.duration=~")});
+  EXPECT_EQ(rest.simulation->duration, 0);  // back to the default: the maneuver's end + 2 s
+  EXPECT_EQ(ErrorWith({"outptu=null"}).rfind(
+                "--set outptu=null: key 'outptu': nothing to remove: 'outptu' is not in the scenario", 0), 0u);
+  EXPECT_NE(ErrorWith({"simulation.solver.order=null"}).find("nothing to remove: 'simulation.solver.order'"),
+            std::string::npos);
+  EXPECT_NE(ErrorWith({"maneuver.table[1]=null"}).find("a list element cannot be removed"), std::string::npos);
+  EXPECT_NE(ErrorWith({"maneuver.table[9].x=null"}).find("nothing to remove"), std::string::npos);
+}
+
 TEST_F(io_ScenarioOverride, OtherKeysKeepTheirFileLocation) {
   // The override is fine; the file's own mistake (made by a second override of another key
   // would name that one) is reported at its line.

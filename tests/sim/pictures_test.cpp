@@ -5,6 +5,7 @@
 // composite, repeatability and errors, and SCOLE's free-free modes from the modal job.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -287,6 +288,44 @@ TEST(sim_Pictures, SameInputSameBytes) {
   for (int y = 0; y < force.height; ++y)
     for (int x = 0; x < force.width; ++x) arrows += IsBlue(force, x, y);
   EXPECT_GT(arrows, 200);
+}
+
+// Issue 14: a scheme that leaves no vibration (all zeros, or round-off below 1e-8 of the
+// other's peak) has nothing to draw on the energy plot's log scale; the figure is drawn with
+// that scheme left out of the log panel (it failed the whole run before).
+TEST(sim_Pictures, LogEnergyPanelDropsASchemeWithoutVibration) {
+  PicturesConfig c;  // plots only
+  for (double quiet : {0.0, 1e-12}) {
+    PlotData d = SomePlots(MastCraft());
+    for (double& e : d.schemes[1].energy) e *= quiet;  // "b": zeros, or 1e-12 of "a"'s energy
+    std::vector<std::string> warnings;
+    const auto files = MakePictures(c, MastCraft(), {}, d, &warnings);
+    EXPECT_TRUE(warnings.empty()) << warnings.front();
+    EXPECT_TRUE(Has(files, "plot-energy.png")) << quiet;
+    // Without the warnings list the same figure is drawn too (no exception).
+    EXPECT_TRUE(Has(MakePictures(c, MastCraft(), {}, d), "plot-energy.png"));
+  }
+  PlotData flat = SomePlots(MastCraft());  // constant and all-zero series: a flat log range
+  for (auto& s : flat.schemes) std::fill(s.energy.begin(), s.energy.end(), s.scheme == "a" ? 2.0 : 0.0);
+  EXPECT_TRUE(Has(MakePictures(c, MastCraft(), {}, flat), "plot-energy.png"));
+}
+
+// Issue 14: with a warnings list, a figure that cannot be made is left out and named, and the
+// other pictures are still made; without one, the failure is thrown as before.
+TEST(sim_Pictures, AFigureThatCannotBeMadeIsAWarning) {
+  PicturesConfig c = Small({1.0}, 10);
+  c.plots = true;
+  PlotData d = SomePlots(MastCraft());
+  d.schemes[0].energy.pop_back();  // one value short: plot-energy.png cannot be drawn
+  std::vector<std::string> warnings;
+  const auto files = MakePictures(c, MastCraft(), {Growing("a", 0.3, 0.05)}, d, &warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0].rfind("plot-energy.png not written: ", 0), 0u) << warnings[0];
+  EXPECT_FALSE(Has(files, "plot-energy.png"));
+  for (const char* name : {"timelapse-a.png", "plot-maneuver.png", "plot-modal-forces.png", "plot-eigenvalues.png",
+                           "plot-force-distribution.png"})
+    EXPECT_TRUE(Has(files, name)) << name;
+  EXPECT_THROW(MakePictures(c, MastCraft(), {Growing("a", 0.3, 0.05)}, d), InputError);
 }
 
 TEST(sim_Pictures, SmallestPicturesAreDrawn) {

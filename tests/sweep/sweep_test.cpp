@@ -162,6 +162,7 @@ TEST(sweep_Results, EncodeDecodeRoundTrip) {
   r[0].id = 3;
   r[0].values = {"1.5", "", "[1, 2]"};
   r[0].wall_time = 0.125;
+  r[0].warnings = "plot-energy.png not written: PLplot: no; two\nlines";
   r[1].id = 8;
   r[1].status = sim::RunStatus::kNumericalFailure;
   r[1].message = "line one\nline\\two, \"quoted\"";
@@ -174,6 +175,7 @@ TEST(sweep_Results, EncodeDecodeRoundTrip) {
     EXPECT_EQ(d[i].status, r[i].status);
     EXPECT_EQ(d[i].values, r[i].values);
     EXPECT_EQ(d[i].message, r[i].message);
+    EXPECT_EQ(d[i].warnings, r[i].warnings);
     EXPECT_EQ(d[i].wall_time, r[i].wall_time);
     EXPECT_EQ(d[i].resumed, r[i].resumed);
   }
@@ -189,9 +191,15 @@ TEST(sweep_Results, TableQuotesFieldsWithCommas) {
   r.message = "bad, very \"bad\"";
   r.values = {""};
   r.wall_time = 0.5;
-  EXPECT_EQ(SweepTable(s, {r}),
-            "case,a,status,energy.final,message,wall_time [s]\n"
-            "case-0000,\"[1, 2]\",input_error,,\"bad, very \"\"bad\"\"\",0.5000\n");
+  CaseResult w = r;  // an ok case with a warning (issue 14)
+  w.id = 0;
+  w.status = sim::RunStatus::kOk;
+  w.message.clear();
+  w.warnings = "plot-energy.png not written: x, y";
+  EXPECT_EQ(SweepTable(s, {r, w}),
+            "case,a,status,energy.final,message,warnings,wall_time [s]\n"
+            "case-0000,\"[1, 2]\",input_error,,\"bad, very \"\"bad\"\"\",,0.5000\n"
+            "case-0000,\"[1, 2]\",ok,,,\"plot-energy.png not written: x, y\",0.5000\n");
 }
 
 TEST(sweep_Results, ReportKeysNoSuccessfulCaseHasAreMissing) {

@@ -16,7 +16,8 @@ struct ConfigOverride {
   /// (`maneuver.max_moment`, `maneuver.table[2][1]`). Missing maps on the way are created;
   /// list elements must exist.
   std::string key;
-  /// The value as YAML text (`20`, `nonlinear`, `[0, 1, 0]`, `{method: bdf}`).
+  /// The value as YAML text (`20`, `nonlinear`, `[0, 1, 0]`, `{method: bdf}`); `null` (or `~`)
+  /// removes the key (a whole section: `output=null`), which must then be there.
   std::string value;
   /// Where the override came from, for error messages: {"--set key=value", 0, 0} on the
   /// command line, the value's line and column in a sweep file.
@@ -24,7 +25,7 @@ struct ConfigOverride {
 };
 
 /// Parses a command-line `key.path=value`. Throws InputError (naming `--set`) when there is
-/// no '=', the key path is malformed or the value is empty.
+/// no '=', the key path is malformed or the value is empty (`null` is not empty: it removes).
 ConfigOverride ParseSetArgument(const std::string& argument);
 
 }  // namespace scole::io

@@ -70,9 +70,12 @@ struct SchemeSpec {
   Type fits = Type::kDistributed;
 };
 /// The names of SchemeSpec::Type in config files.
-constexpr std::array<EnumName<SchemeSpec::Type>, 5> EnumNameTable(SchemeSpec::Type) {
+/// `reference_body` is the name written; `shuttle` (the paper's word for the reference body)
+/// is still read.
+constexpr std::array<EnumName<SchemeSpec::Type>, 6> EnumNameTable(SchemeSpec::Type) {
   using T = SchemeSpec::Type;
-  return {{{T::kShuttle, "shuttle"},
+  return {{{T::kShuttle, "reference_body"},
+           {T::kShuttle, "shuttle"},
            {T::kDistributed, "distributed"},
            {T::kDistributedRigid, "distributed_rigid"},
            {T::kDistributedTangential, "distributed_tangential"},

@@ -100,7 +100,7 @@ struct ManeuverConfig {
             Misplaced{rotating, "only for motion: translation", "angle_deg, max_moment"});
     std::vector<TableRow> rows = Rows();
     a.Visit(Key("table", &rows, {.form = Form::kRow, .required = true}), rotating && type == Type::kTable);
-    a.Visit(Key("after", &table_end, {.omit_zero = true}), moving && type == Type::kTable,
+    a.Visit(Key("after", &table_end), moving && type == Type::kTable,  // written: a table that stops before the run warns without it
             Misplaced{moving, "only for type: table (what the table does after its last row)", "type: table"});
     SetRows(rows);
     a.Visit(Key("ramp_time", &ramp_time, {.form = Form::kPositive, .required = true}), moving && spin,

@@ -45,7 +45,8 @@ struct Figure {
 /// Validates the figure, checks that `path` can be written (InputError naming it if not),
 /// and draws the figure into the PNG file `path`.
 void WritePlotPng(const Figure& figure, const std::string& path);
-/// The same figure's PNG bytes (no file is left behind). Throws as WritePlotPng.
+/// The same figure's PNG bytes (no file is left behind). Throws as Validate; NumericalError
+/// when PLplot fails or no temporary file can be made for it (TMPDIR).
 std::string PlotPng(const Figure& figure);
 
 }  // namespace scole::render

@@ -191,8 +191,13 @@ using NamedFile = std::pair<std::string, std::string>;
 /// Every picture the config asks for, as files: timelapse-<scheme>.png (composite) and
 /// timelapse-<scheme>-t<time>.png, frame-<scheme>-<k>.png, plot-*.png, motion-<scheme>.pvd
 /// and its .vtp files. Throws InputError for bad options (a time outside the run, a bad size).
+/// With `warnings`, a picture that cannot be made (InputError or NumericalError from the
+/// renderer, PLplot or the checks of one figure) is left out and described there, one line per
+/// picture stage, and the others are still made (a run keeps its results: docs/results.md,
+/// "warnings"); the options and the motions' sizes are still checked first and throw.
 std::vector<NamedFile> MakePictures(const PicturesConfig& config, const model::Spacecraft& spacecraft,
-                                    const std::vector<SchemeMotion>& motions, const PlotData& data);
+                                    const std::vector<SchemeMotion>& motions, const PlotData& data,
+                                    std::vector<std::string>* warnings = nullptr);
 
 /// Modes whose |frequency| is below this are rigid-body modes [Hz] (numerically below 1e-7 Hz
 /// for free-free SCOLE and the laboratory's yaw about the cable; the laboratory's slowest
@@ -217,8 +222,10 @@ Vec ScaleModeShape(const model::Spacecraft& spacecraft, const Vec& shape, double
 /// camera, one scale); with modes.frames, mode-<k>-3d.png drawn as a 3-D frame.
 /// `shapes[k]`: mode k's full-DOF nodal displacement (Spacecraft::T() times the hybrid shape),
 /// size num_full; `frequencies_hz[k]` its frequency [Hz]. Throws InputError for bad options or
-/// inputs of the wrong size.
+/// inputs of the wrong size. With `warnings`, a drawing failure is described there instead of
+/// thrown (as MakePictures).
 std::vector<NamedFile> MakeModePictures(const PicturesConfig& config, const model::Spacecraft& spacecraft,
-                                        const std::vector<Vec>& shapes, const std::vector<double>& frequencies_hz);
+                                        const std::vector<Vec>& shapes, const std::vector<double>& frequencies_hz,
+                                        std::vector<std::string>* warnings = nullptr);
 
 }  // namespace scole::sim

@@ -46,6 +46,8 @@ struct RunOutcome {
   std::string report;        ///< the console tables (ok)
   io::Json summary;          ///< summary.json (ok)
   std::vector<std::string> notes;  ///< the job's notes (ok; also in summary.json), for stderr
+  /// The job's warnings (ok; also in summary.json `warnings`), for stderr and sweep.csv.
+  std::vector<std::string> warnings;
   /// The resolved scenario (PrintScenario) when it loads, else the YAML tree with the
   /// overrides applied; empty if even that could not be read.
   std::string config_text;

@@ -222,6 +222,10 @@ struct Scenario {
   ManeuverConfig maneuver;
   ActuationConfig actuation;
   std::optional<PicturesConfig> pictures;  ///< the `output:` section, if any (pictures.hpp, docs/config.md)
+  /// What the reader suspects without it being an error (a maneuver table that ends before
+  /// simulation.duration with `after` not said), "file:line: key: what"; the run adds them to
+  /// its own (summary.json `warnings`, docs/results.md). Not printed by PrintScenario.
+  std::vector<std::string> warnings;
 };
 
 /// Loads a scenario and the files it names, with `overrides` applied to the scenario's YAML

@@ -26,6 +26,10 @@ struct SimulationJobResult {
   /// What the run decided that the scenario did not say (a mode count raised to keep a
   /// cluster of equal frequencies whole); also in summary.json `notes`.
   std::vector<std::string> notes;
+  /// What the run could not do or suspects in the scenario without failing (a picture that
+  /// could not be drawn, a run shorter than its maneuver); also in summary.json `warnings`,
+  /// printed as "scole-sim: warning: ..." (docs/results.md, "warnings").
+  std::vector<std::string> warnings;
 };
 
 /// Called at every output time with the simulated time and the run's end time [s] (for a

@@ -18,6 +18,7 @@ struct CaseResult {
   sim::RunStatus status = sim::RunStatus::kOk;
   std::vector<std::string> values;  ///< the report keys' values (text), empty when absent
   std::string message;              ///< the error, if any
+  std::string warnings;             ///< summary.json `warnings`, joined by "; " (ok cases)
   double wall_time = 0;             ///< [s]; 0 when resumed
   bool resumed = false;             ///< finished before (--resume), not run again
 };

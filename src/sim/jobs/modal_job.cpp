@@ -59,7 +59,14 @@ void ModelJson(const Scenario& s, const model::Spacecraft& sc, io::Json& j) {
   jm["refinement"] = s.model.refinement;
 }
 
-// The mass properties (undeformed; the cable apart), about the joint B.
+/// The column heads of the report's tables: "model", and "paper diff" only with a reference.
+std::string Heads(const PaperReference* ref) {
+  return ref ? "       model       paper     diff" : "       model";
+}
+
+// The mass properties (undeformed; without the cable, which a suspended model has), and the
+// inertia about the joint B in the laboratory (or where the paper's reference gives it),
+// about the centre of mass elsewhere.
 void MassProperties(const Scenario& s, const model::Spacecraft& sc, const PaperReference* ref, std::ostringstream& rep,
                     io::Json& j) {
   const model::MassProperties mp = sc.Mass();
@@ -67,15 +74,19 @@ void MassProperties(const Scenario& s, const model::Spacecraft& sc, const PaperR
   const Mat3 I_joint = mp.InertiaAbout(joint);
   const std::string& L = s.model.units.length;
   const std::string& Mu = s.model.units.mass;
-  rep << "\nMass properties (undeformed; cable apart)       model       paper     diff\n";
+  const bool about_joint = sc.suspended() || (ref && ref->inertia_about_joint);
+  std::string title = std::string("Mass properties (undeformed") + (s.model.suspension ? "; cable apart)" : ")");
+  title.resize(41, ' ');
+  rep << "\n" << title << Heads(ref) << "\n";
   rep << Row("total mass [" + Mu + "]", mp.mass, ref ? ref->total_mass : std::nullopt);
   for (int i = 0; i < 3; ++i)
     rep << Row(std::string("center of mass ") + kAxes[i] + " [" + L + "]", mp.center_of_mass[i],
                ref ? Component(ref->center_of_mass, i) : std::nullopt);
   const char* comp[6][2] = {{"xx", "00"}, {"yy", "11"}, {"zz", "22"}, {"xy", "01"}, {"xz", "02"}, {"yz", "12"}};
+  const Mat3 I_shown = about_joint ? I_joint : mp.inertia_com;
   for (const auto& c : comp) {
     const int r = c[1][0] - '0', k = c[1][1] - '0';
-    rep << Row(std::string("I_B ") + c[0] + " [" + Mu + "-" + L + "^2]", I_joint(r, k),
+    rep << Row(std::string(about_joint ? "I_B " : "I_cm ") + c[0] + " [" + Mu + "-" + L + "^2]", I_shown(r, k),
                ref && ref->inertia_about_joint ? std::optional<double>((*ref->inertia_about_joint)(r, k)) : std::nullopt,
                "%12.4f");
   }
@@ -130,7 +141,7 @@ SpMat Statics(const Scenario& s, const model::Spacecraft& sc, const PaperReferen
   const SpMat K = model::LinearizedStiffness(sc, eq, terms);
   const Vec3 d = eq.center_of_mass_sagged - eq.center_of_mass_undeformed;
   rep << "\nStatic equilibrium under gravity (g = " << Fmt("%.5f", s.environment.gravity) << " " << s.model.units.length
-      << "/s^2)         model       paper     diff\n";
+      << "/s^2)  " << Heads(ref) << "\n";
   for (int i = 0; i < 3; ++i)
     rep << Row(std::string("sagged center of mass ") + kAxes[i], eq.center_of_mass_sagged[i],
                ref ? Component(ref->sagged_center_of_mass, i) : std::nullopt);
@@ -156,7 +167,7 @@ SpMat Statics(const Scenario& s, const model::Spacecraft& sc, const PaperReferen
 Table ModesTable(const model::Spacecraft& sc, const model::Modes& modes, const std::vector<double>* paper_f,
                  bool lab, std::ostringstream& rep) {
   rep << "\nNatural frequencies [Hz]" << (lab ? " (about the static equilibrium)" : " (free-free)")
-      << "   model       paper     diff   largest kinetic-energy share\n";
+      << (paper_f ? "   model       paper     diff" : "   model") << "   largest kinetic-energy share\n";
   Table t;
   t.name = "modes";
   Column& number = t.Add("mode", "", "%.0f");
@@ -199,14 +210,15 @@ void ModesJson(const model::Spacecraft& sc, const model::Modes& modes, const Pap
 }
 
 // The mode shapes as full-DOF nodal displacements u = T x (cable included), drawn.
-std::vector<NamedFile> ModePictures(const Scenario& s, const model::Spacecraft& sc, const model::Modes& modes) {
+std::vector<NamedFile> ModePictures(const Scenario& s, const model::Spacecraft& sc, const model::Modes& modes,
+                                    std::vector<std::string>& warnings) {
   std::vector<Vec> shapes;
   std::vector<double> frequencies;
   for (Eigen::Index k = 0; k < modes.shapes.cols(); ++k) {
     shapes.push_back(sc.T() * modes.shapes.col(k));
     frequencies.push_back(modes.frequencies_hz[k]);
   }
-  return MakeModePictures(*s.pictures, sc, shapes, frequencies);
+  return MakeModePictures(*s.pictures, sc, shapes, frequencies, &warnings);
 }
 
 }  // namespace
@@ -235,7 +247,8 @@ ModalJobResult RunModalJob(const Scenario& s) {
   out.tables.push_back(ModesTable(sc, modes, paper_f, lab, rep));
   ModesJson(sc, modes, ref, paper_f, j);
   if (!out.notes.empty()) j["notes"] = out.notes;
-  if (s.pictures) out.files = ModePictures(s, sc, modes);
+  if (s.pictures) out.files = ModePictures(s, sc, modes, out.warnings);
+  if (!out.warnings.empty()) j["warnings"] = out.warnings;
   out.report = rep.str();
   return out;
 }

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <tuple>
 
+#include "scole/core/shortest_text.hpp"
+
 namespace scole::sim::jobs {
 
 std::string KeyOf(double v) {
@@ -94,6 +96,18 @@ void PlanOutputs(const SimulationConfig& c, Plan& p) {
   for (int i = 1; i <= p.steps; ++i) p.output_times.push_back(p.end_time * i / p.steps);
 }
 
+/// A duration that stops the run before its maneuver ends: every after-maneuver figure then
+/// describes a maneuver in progress.
+void WarnShortRun(const SimulationConfig& c, Plan& p) {
+  if (!(c.duration > 0 && p.maneuver_end > c.duration)) return;
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "simulation.duration = %g s ends before the maneuver does (%.6g s): the run stops mid-maneuver, so "
+                "the final and after-maneuver values (energy.final ...) describe a maneuver in progress",
+                c.duration, p.maneuver_end);
+  p.warnings.emplace_back(text);
+}
+
 void PlanSolver(const SimulationConfig& c, Plan& p) {
   p.solver.method = c.solver.method;
   p.solver.rtol = c.solver.rtol;
@@ -118,6 +132,14 @@ void CheckPictures(const Scenario& s, Plan& p) {
                      "time-lapses, frames and ParaView series draw the first-order deformation of a free-space run",
                      std::string(ToString(s.simulation->equations)) + " in " + ToString(s.environment.type),
                      "environment.type: space with simulation.equations: first_order or quasi_modal, or plots only");
+  // An instant after the run is an input error before it (the reader has checked those after a
+  // written duration, with their line; here the default end, the maneuver's + 2 s).
+  for (const auto& [key, times] : {std::pair{"output.timelapse.times", &pc.timelapse.times},
+                                   std::pair{"output.frames.times", &pc.frames.times}})
+    for (std::size_t k = 0; k < times->size(); ++k)
+      if ((*times)[k] > p.end_time)
+        throw InputError({s.file}, std::string(key) + "[" + std::to_string(k) + "]", "an instant after the end of the run",
+                         ShortestText((*times)[k]), "times up to the end of the run, " + ShortestText(p.end_time) + " s");
 }
 
 // The appendage's largest distance from the pivot, and the node there (the first of equals).
@@ -143,6 +165,8 @@ Plan MakePlan(const Scenario& s, const Built& built) {
   p.nonlinear = c.equations == SimulationConfig::Equations::kNonlinear;
   PlanReference(s, built, p);
   PlanOutputs(c, p);
+  p.warnings = s.warnings;
+  WarnShortRun(c, p);
   PlanSolver(c, p);
   p.schemes = s.actuation.schemes;
   if (p.schemes.empty()) p.schemes.push_back({"shuttle", maneuver::SchemeSpec::Type::kShuttle, {}});

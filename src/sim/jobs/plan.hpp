@@ -95,6 +95,10 @@ struct Plan {
   /// Free-space rotations: Fig. 7's force distribution and Eq. 57's moments are reported.
   bool free_rotation = false;
 
+  /// The scenario's warnings and the traps the plan sees (a run that stops before its
+  /// maneuver ends): summary.json `warnings`.
+  std::vector<std::string> warnings;
+
   const SimulationConfig& simulation() const { return *scenario->simulation; }
 };
 

@@ -31,13 +31,14 @@ jobs::Analyses Analyse(const jobs::Plan& plan, const jobs::Built& built, const j
 }
 
 std::vector<NamedFile> Pictures(const jobs::Plan& plan, const jobs::Built& built, jobs::RunRecord& record,
-                                const jobs::Analyses& analyses) {
+                                const jobs::Analyses& analyses, std::vector<std::string>& warnings) {
   const Scenario& s = *plan.scenario;
   if (!s.pictures) return {};
   std::vector<SchemeMotion> motions;
   if (plan.record_motion)
     for (jobs::SchemeRecord& R : record.schemes) motions.push_back(std::move(R.motion));
-  return MakePictures(*s.pictures, built.spacecraft(), motions, jobs::PlotDataOf(plan, record, analyses));
+  return MakePictures(*s.pictures, built.spacecraft(), motions, jobs::PlotDataOf(plan, record, analyses),
+                      &warnings);
 }
 
 }  // namespace
@@ -50,6 +51,7 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
   const jobs::Analyses analyses = Analyse(plan, built, record);
 
   SimulationJobResult out;
+  out.warnings = plan.warnings;
   out.summary = jobs::SummaryJson(plan, built, record, analyses, started);
   out.notes = record.notes;
   out.report = jobs::Report(plan, record, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
@@ -58,7 +60,9 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
   if (analyses.forces) out.tables.push_back(jobs::ForceDistributionTable(plan, built, *analyses.forces));
   out.files = jobs::MatrixFiles(plan, record.matrices);
   for (auto& f : jobs::MatrixFiles(plan, analyses.matrices)) out.files.push_back(std::move(f));
-  for (auto& f : Pictures(plan, built, record, analyses)) out.files.push_back(std::move(f));
+  // After the integration and every result: a picture that cannot be drawn is a warning.
+  for (auto& f : Pictures(plan, built, record, analyses, out.warnings)) out.files.push_back(std::move(f));
+  if (!out.warnings.empty()) out.summary["warnings"] = out.warnings;
   return out;
 }
 

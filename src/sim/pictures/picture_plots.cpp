@@ -79,6 +79,36 @@ std::optional<r::PlotPanel> SchemePanel(const PlotData& d, History PlotData::Sch
   return p;
 }
 
+/// The energy panel on a log scale, clipped eight decades below the largest value (below that
+/// is round-off): a value under the clip (a zero, a scheme that leaves no vibration) is not
+/// drawn, and a scheme with nothing above it is left out of the panel and named in its title.
+/// nullopt when no scheme has a positive value (all zero: nothing to draw on a log scale).
+std::optional<r::PlotPanel> LogEnergyPanel(const r::PlotPanel& linear, const PlotData& d) {
+  r::PlotPanel log = linear;
+  log.log_y = true;
+  log.legend = false;  // the linear panel's legend names the colours
+  double peak = 0;
+  for (const auto& series : log.series)
+    for (double y : series.y)
+      if (std::isfinite(y)) peak = std::max(peak, y);
+  if (!(peak > 0)) return std::nullopt;
+  std::vector<r::PlotSeries> kept;
+  std::string dropped;
+  for (auto& series : log.series) {
+    bool any = false;
+    for (double& y : series.y) {
+      if (!(y >= 1e-8 * peak)) y = NAN;
+      any = any || std::isfinite(y);
+    }
+    if (any) kept.push_back(std::move(series));
+    else dropped += (dropped.empty() ? "" : ", ") + series.label;
+  }
+  log.series = std::move(kept);
+  if (!dropped.empty()) log.title = "log scale; below 1e-8 of the peak throughout, not drawn: " + dropped;
+  log.y_label = "vibration energy, log scale [" + d.force_unit + " " + d.length_unit + "]";
+  return log;  // at least the series with the peak
+}
+
 /// Fig. 6: the vibration energy of each scheme.
 std::optional<r::Figure> EnergyFigure(const PlotData& d) {
   auto panel = SchemePanel(d, &PlotData::Scheme::energy, "energy",
@@ -88,17 +118,7 @@ std::optional<r::Figure> EnergyFigure(const PlotData& d) {
   f.title = "Vibration energy";
   f.panels.push_back(*panel);
   // The same on a log scale: the schemes differ by orders of magnitude (Fig. 6).
-  r::PlotPanel log = *panel;
-  log.log_y = true;
-  double peak = 0;  // eight decades below the largest value: below that is round-off
-  for (const auto& series : log.series)
-    for (double y : series.y) peak = std::max(peak, y);
-  for (auto& series : log.series)
-    for (double& y : series.y)
-      if (!(y >= 1e-8 * peak)) y = NAN;
-  log.y_label = "vibration energy, log scale [" + d.force_unit + " " + d.length_unit + "]";
-  log.legend = false;
-  f.panels.push_back(log);
+  if (auto log = LogEnergyPanel(*panel, d)) f.panels.push_back(std::move(*log));
   f.width = 900;
   f.height = 900;
   return f;
@@ -165,15 +185,17 @@ std::optional<r::Figure> EigenvalueFigure(const PlotData& d) {
 
 }  // namespace
 
-std::vector<NamedFile> MakePlots(const PlotData& data) {
+std::vector<NamedFile> MakePlots(const PlotData& data, std::vector<std::string>* warnings) {
   std::vector<NamedFile> files;
-  auto add = [&](const char* name, const std::optional<r::Figure>& f) {
-    if (f) files.emplace_back(name, r::PlotPng(*f));
+  auto add = [&](const char* name, std::optional<r::Figure> (*figure)(const PlotData&)) {
+    PictureStage(name, files, warnings, [&] {
+      if (const std::optional<r::Figure> f = figure(data)) files.emplace_back(name, r::PlotPng(*f));
+    });
   };
-  add("plot-maneuver.png", ManeuverFigure(data));
-  add("plot-energy.png", EnergyFigure(data));
-  add("plot-modal-forces.png", ModalForcesFigure(data));
-  add("plot-eigenvalues.png", EigenvalueFigure(data));
+  add("plot-maneuver.png", ManeuverFigure);
+  add("plot-energy.png", EnergyFigure);
+  add("plot-modal-forces.png", ModalForcesFigure);
+  add("plot-eigenvalues.png", EigenvalueFigure);
   return files;
 }
 

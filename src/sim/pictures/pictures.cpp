@@ -490,7 +490,8 @@ void Paraview(const Drawing& d, const std::vector<SchemeMotion>& motions, double
 }  // namespace
 
 std::vector<NamedFile> MakePictures(const PicturesConfig& config, const model::Spacecraft& spacecraft,
-                                    const std::vector<SchemeMotion>& motions, const PlotData& data) {
+                                    const std::vector<SchemeMotion>& motions, const PlotData& data,
+                                    std::vector<std::string>* warnings) {
   CheckConfig(config);
   std::set<std::string> stems;
   for (std::size_t m = 0; m < motions.size(); ++m) {
@@ -501,14 +502,20 @@ std::vector<NamedFile> MakePictures(const PicturesConfig& config, const model::S
   const Drawing drawing = MakeDrawing(spacecraft);
   std::vector<NamedFile> files;
   r::Renderer renderer;
-  Timelapse(config, drawing, spacecraft, motions, renderer, files);
-  Frames(config, drawing, spacecraft, motions, renderer, files);
+  using detail::PictureStage;
+  PictureStage("the time-lapse pictures", files, warnings,
+               [&] { Timelapse(config, drawing, spacecraft, motions, renderer, files); });
+  PictureStage("the 3-D frames", files, warnings, [&] { Frames(config, drawing, spacecraft, motions, renderer, files); });
   if (config.plots) {
-    for (auto& f : detail::MakePlots(data)) files.push_back(std::move(f));
-    if (auto scene = ForceScene(drawing, data, config.timelapse))
-      files.emplace_back("plot-force-distribution.png", r::EncodePng(renderer.Render(*scene)));
+    for (auto& f : detail::MakePlots(data, warnings)) files.push_back(std::move(f));
+    PictureStage("plot-force-distribution.png", files, warnings, [&] {
+      if (auto scene = ForceScene(drawing, data, config.timelapse))
+        files.emplace_back("plot-force-distribution.png", r::EncodePng(renderer.Render(*scene)));
+    });
   }
-  if (config.paraview) Paraview(drawing, motions, config.paraview_step, files);
+  if (config.paraview)
+    PictureStage("the ParaView series", files, warnings,
+                 [&] { Paraview(drawing, motions, config.paraview_step, files); });
   return files;
 }
 
@@ -522,7 +529,8 @@ Vec ScaleModeShape(const model::Spacecraft& spacecraft, const Vec& shape, double
 }
 
 std::vector<NamedFile> MakeModePictures(const PicturesConfig& config, const model::Spacecraft& spacecraft,
-                                        const std::vector<Vec>& shapes, const std::vector<double>& frequencies_hz) {
+                                        const std::vector<Vec>& shapes, const std::vector<double>& frequencies_hz,
+                                        std::vector<std::string>* warnings) {
   CheckConfig(config);
   const auto& mc = config.modes;
   if (shapes.size() != frequencies_hz.size())
@@ -554,15 +562,16 @@ std::vector<NamedFile> MakeModePictures(const PicturesConfig& config, const mode
     scenes.push_back(ShapeScene(d, placed[i], 1, mc.width, mc.height, titles[i], legend));
   const r::Camera camera = FitOrthographic(PolylinePoints(scenes), mc.view, mc.up, mc.width, mc.height, LabelBand(mc.height));
   std::vector<NamedFile> files;
-  std::vector<r::Image> images;
-  r::Renderer renderer;
-  for (std::size_t i = 0; i < drawn.size(); ++i) {
-    scenes[i].camera = camera;
-    images.push_back(renderer.Render(scenes[i]));
-    files.emplace_back("mode-" + std::to_string(drawn[i] + 1) + ".png", r::EncodePng(images.back()));
-  }
-  files.emplace_back("modes.png", r::EncodePng(r::Grid(images, PicturesConfig::Modes::kColumns)));
-  if (mc.frames) {
+  detail::PictureStage("the mode pictures", files, warnings, [&] {
+    std::vector<r::Image> images;
+    r::Renderer renderer;
+    for (std::size_t i = 0; i < drawn.size(); ++i) {
+      scenes[i].camera = camera;
+      images.push_back(renderer.Render(scenes[i]));
+      files.emplace_back("mode-" + std::to_string(drawn[i] + 1) + ".png", r::EncodePng(images.back()));
+    }
+    files.emplace_back("modes.png", r::EncodePng(r::Grid(images, PicturesConfig::Modes::kColumns)));
+    if (!mc.frames) return;
     const auto& fr = config.frames;
     std::vector<r::Scene> frames;
     for (std::size_t i = 0; i < drawn.size(); ++i)
@@ -572,7 +581,7 @@ std::vector<NamedFile> MakeModePictures(const PicturesConfig& config, const mode
       frames[i].camera = perspective;
       files.emplace_back("mode-" + std::to_string(drawn[i] + 1) + "-3d.png", r::EncodePng(renderer.Render(frames[i])));
     }
-  }
+  });
   return files;
 }
 

@@ -4,11 +4,13 @@
 // other sections; its printer writes the same struct with the write archive, so that
 // --print-config reads back to the same Scenario.
 #include <Eigen/LU>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <memory>
 
+#include "scole/core/shortest_text.hpp"
 #include "scole/io/config_node.hpp"
 #include "scole/io/model_file.hpp"
 #include "scole/io/yaml_archive.hpp"
@@ -135,7 +137,7 @@ struct ActuatorKeys {
 struct SchemeKeys {
   std::string name;
   maneuver::SchemeSpec::Type type = maneuver::SchemeSpec::Type::kShuttle;
-  bool shuttle_actuators = false;  ///< three forces at O and three moments on the body first
+  bool body_actuators = false;  ///< three forces at O and three moments on the body first
   std::vector<ActuatorKeys> actuators;
   /// The distributed law the discrete commands fit (actuation.hpp).
   maneuver::SchemeSpec::Type fits = maneuver::SchemeSpec::Type::kDistributed;
@@ -145,7 +147,15 @@ struct SchemeKeys {
     a.Visit(Key("type", &type, {.required = true}));
     const bool discrete = type == maneuver::SchemeSpec::Type::kDiscrete;
     const Misplaced not_discrete{!discrete, "only for type: discrete", "remove the key"};
-    a.Visit(SCOLE_NVP(shuttle_actuators), discrete, not_discrete);
+    a.Visit(SCOLE_NVP(body_actuators), discrete, not_discrete);
+    if constexpr (Archive::reading()) {  // its former name (the paper's reference body is the shuttle), still read
+      bool shuttle_actuators = false;
+      a.Visit(SCOLE_NVP(shuttle_actuators), discrete, not_discrete);
+      if (discrete && a.node().Has("shuttle_actuators") && a.node().Has("body_actuators"))
+        a.node()["shuttle_actuators"].Fail("the former name of body_actuators, which is given too",
+                                           a.node()["shuttle_actuators"].Scalar(), "body_actuators only");
+      body_actuators = body_actuators || shuttle_actuators;
+    }
     a.Visit(Key("actuators", &actuators, {.form = Form::kFlowMap, .omit_zero = true}), discrete, not_discrete);
     a.Visit(SCOLE_NVP(fits), discrete, not_discrete);
   }
@@ -164,7 +174,8 @@ struct ActuationKeys {
   }
 };
 
-/// shuttle_actuators: three forces at O along the body axes, then three moments about them.
+/// body_actuators: three forces at O along the body axes, then three moments about them (named
+/// shuttle_f*, shuttle_m* in the results, as before the key was renamed).
 std::vector<maneuver::Actuator> ShuttleActuators() {
   using A = maneuver::Actuator;
   std::vector<A> six;
@@ -204,7 +215,7 @@ void CheckResultants(const ConfigNode& e, const maneuver::SchemeSpec& sc) {
   if (lu.rank() < 6)
     FailAt(e, "actuators", "the actuators cannot produce every force and moment the maneuver needs",
            "rank " + std::to_string(lu.rank()) + " of 6",
-           "forces and moments whose resultants span all six directions (e.g. shuttle_actuators: true)");
+           "forces and moments whose resultants span all six directions (e.g. body_actuators: true)");
 }
 
 /// A scheme as used, checked against the model, the environment and the schemes before it.
@@ -216,22 +227,22 @@ maneuver::SchemeSpec ToScheme(const ConfigNode& e, const SchemeKeys& k, const Sc
     if (!maneuver::IsDistributed(k.fits))
       e["fits"].Fail("a discrete scheme fits one of the distributed laws", NameOf(k.fits),
                      "distributed (Eq. 60), distributed_rigid, distributed_tangential");
-    if (k.shuttle_actuators) sc.actuators = ShuttleActuators();
+    if (k.body_actuators) sc.actuators = ShuttleActuators();
     for (std::size_t j = 0; j < k.actuators.size(); ++j)
       sc.actuators.push_back(
           ToActuator(e["actuators"].At(j), k.actuators[j], sc.name + "_" + std::to_string(j), s.model));
     if (sc.actuators.empty())
-      e.Fail("a discrete scheme needs actuators", "", "shuttle_actuators: true and/or actuators: [...]");
+      e.Fail("a discrete scheme needs actuators", "", "body_actuators: true and/or actuators: [...]");
     CheckResultants(e, sc);
   }
   if (sc.type != maneuver::SchemeSpec::Type::kShuttle && s.environment.type != EnvironmentType::kSpace)
     e["type"].Fail(std::string("forces on the appendage are built for free space (in ") +
                        ToString(s.environment.type) + " the maneuver's moment acts on the body)",
-                   NameOf(sc.type), "shuttle, or environment.type: space");
+                   NameOf(sc.type), "reference_body, or environment.type: space");
   return sc;
 }
 
-/// A scheme as written: the six shuttle actuators as the flag, points by name.
+/// A scheme as written: the six body actuators as the flag, points by name.
 SchemeKeys ToKeys(const maneuver::SchemeSpec& sc, const model::ModelSpec& model) {
   SchemeKeys k{sc.name, sc.type, false, {}, sc.fits};
   if (sc.type != maneuver::SchemeSpec::Type::kDiscrete) return k;
@@ -245,7 +256,7 @@ SchemeKeys ToKeys(const maneuver::SchemeSpec& sc, const model::ModelSpec& model)
     }
     if (same) first = 6;
   }
-  k.shuttle_actuators = first == 6;
+  k.body_actuators = first == 6;
   for (std::size_t j = first; j < sc.actuators.size(); ++j) {
     const maneuver::Actuator& a = sc.actuators[j];
     ActuatorKeys u;
@@ -419,6 +430,22 @@ void CheckManeuver(const ConfigNode& r, const Scenario& s) {
   CheckDrive(r, s);
 }
 
+/// The trap of a table that stops before the run does, `after` not said: the body is brought
+/// to rest at the last row (the default) where the writer may have meant it to go on.
+void WarnTableEnd(const ConfigNode& r, Scenario& s) {
+  const ManeuverConfig& m = s.maneuver;
+  if (m.type != ManeuverConfig::Type::kTable || r.Has("after") || !s.simulation || m.table_time.empty()) return;
+  const double last = m.table_time.back(), end = s.simulation->duration;
+  if (!(end > last)) return;  // the default duration runs 2 s past a table that rests: as documented
+  const SourceLocation at = r["table"].where();
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "maneuver.table: its last row is at %g s, before simulation.duration = %g s: after it the body is braked "
+                "to rest and held (after: rest, the default); write 'after: rest' or 'after: continue' to say so",
+                last, end);
+  s.warnings.push_back(at.file + (at.line > 0 ? ":" + std::to_string(at.line) : std::string()) + ": " + text);
+}
+
 void ReadManeuver(const ConfigNode& r, Scenario& s, BuildCache*) {
   if (r.IsMap() && r.Has("type") && r["type"].IsScalar() && r["type"].Scalar() == "none")
     for (const auto& [key, node] : r.Items())  // no motion: every other key would have no effect
@@ -427,6 +454,7 @@ void ReadManeuver(const ConfigNode& r, Scenario& s, BuildCache*) {
                   node.IsScalar() ? node.Scalar() : node.FlowText(), "remove the key, or a maneuver type");
   YamlReadArchive::Read(r, s.maneuver);
   CheckManeuver(r, s);
+  WarnTableEnd(r, s);
 }
 
 void ReadActuation(const ConfigNode& r, Scenario& s, BuildCache*) {
@@ -438,11 +466,26 @@ void ReadActuation(const ConfigNode& r, Scenario& s, BuildCache*) {
   if (s.maneuver.type == ManeuverConfig::Type::kNone) r.Fail("actuation schemes need a maneuver");
 }
 
+/// The instants drawn must lie in the run: checked here, with their line, when the run's end
+/// is written (simulation.duration); the default end (the maneuver's + 2 s) is checked by the
+/// plan, before the run (jobs/plan.cpp, CheckPictures).
+void CheckInstantsInRun(const ConfigNode& r, const Scenario& s) {
+  if (!s.simulation || !(s.simulation->duration > 0) || !s.pictures) return;
+  const double end = s.simulation->duration;
+  for (const auto& [section, times] : {std::pair{"timelapse", &s.pictures->timelapse.times},
+                                       std::pair{"frames", &s.pictures->frames.times}})
+    for (std::size_t k = 0; k < times->size(); ++k)
+      if ((*times)[k] > end)
+        r[section]["times"].At(k).Fail("an instant after the end of the run", ShortestText((*times)[k]),
+                                       "times from 0 to simulation.duration = " + ShortestText(end) + " s");
+}
+
 void ReadOutput(const ConfigNode& r, Scenario& s, BuildCache*) {
   PicturesConfig p;
   OutputKeys keys{p, PicturesUse(s)};
   YamlReadArchive::Read(r, keys);
   s.pictures = p;
+  CheckInstantsInRun(r, s);
 }
 
 // --- the sections: print -------------------------------------------------------------------
