@@ -61,10 +61,19 @@ std::vector<PathStep> ParseKeyPath(const ConfigOverride& o) {
   return steps;
 }
 
+/// `null` or `~`: the override removes its key (docs/config.md, "Overrides").
+bool RemovesKey(const ConfigOverride& o) {
+  const std::size_t a = o.value.find_first_not_of(" \t"), b = o.value.find_last_not_of(" \t");
+  const std::string v = a == std::string::npos ? "" : o.value.substr(a, b - a + 1);
+  return v == "null" || v == "~";
+}
+
 YAML::Node ParseValue(const ConfigOverride& o) {
+  if (RemovesKey(o)) return YAML::Node();
   try {
     YAML::Node v = YAML::Load(o.value);
-    if (!v || v.IsNull()) Bad(o, "empty value", o.value, "a YAML value (number, word, [list], {map})");
+    if (!v || v.IsNull())
+      Bad(o, "empty value", o.value, "a YAML value (number, word, [list], {map}), or null to remove the key");
     return v;
   } catch (const YAML::Exception& e) {
     Bad(o, "the value is not valid YAML: " + e.msg, o.value, "a YAML value (number, word, [list], {map})");
@@ -128,6 +137,29 @@ ConfigOverride Indexed(const YAML::Node& root, const std::vector<PathStep>& step
   return r;
 }
 
+/// Removes the map key steps[i..] below `node` (an override with the value null); the key must
+/// be there (a misspelt key is an error, not a silent no-op).
+void RemoveAt(YAML::Node node, const std::vector<PathStep>& steps, std::size_t i, const ConfigOverride& o) {
+  const bool last = i + 1 == steps.size();
+  const std::string here = Prefix(steps, i + 1);
+  if (const auto* name = std::get_if<std::string>(&steps[i])) {
+    if (!node.IsMap() || !node[*name])
+      Bad(o, "nothing to remove: '" + here + "' is not in the scenario", o.key, "a key the scenario has");
+    if (last) {
+      node.remove(*name);
+      return;
+    }
+    RemoveAt(node[*name], steps, i + 1, o);
+    return;
+  }
+  if (last) Bad(o, "a list element cannot be removed", o.key, "a map key (null removes it)");
+  if (!node.IsSequence()) Bad(o, "nothing to remove: '" + here + "' is not in the scenario", o.key, "a key the scenario has");
+  const std::size_t index = IndexOf(node, steps, i, o);
+  if (index >= node.size())
+    Bad(o, "nothing to remove: '" + here + "' is not in the scenario", o.key, "a key the scenario has");
+  RemoveAt(node[index], steps, i + 1, o);
+}
+
 /// Sets steps[i..] below `node` to `value`. `node` is a handle: copies refer to the same tree.
 void SetAt(YAML::Node node, const std::vector<PathStep>& steps, std::size_t i, const YAML::Node& value,
            const ConfigOverride& o) {
@@ -179,7 +211,10 @@ std::vector<ConfigOverride> ApplyOverrides(YAML::Node root, const std::vector<Co
   for (const ConfigOverride& o : overrides) {
     const std::vector<PathStep> steps = ParseKeyPath(o);
     applied.push_back(Indexed(root, steps, o));  // before: a later override may rename an element
-    SetAt(root, steps, 0, ParseValue(o), o);
+    if (RemovesKey(o))
+      RemoveAt(root, steps, 0, o);
+    else
+      SetAt(root, steps, 0, ParseValue(o), o);
   }
   return applied;
 }
