@@ -17,7 +17,7 @@ maneuver:
   about: O
 actuation:
   schemes:
-    - {name: hub_torque, type: shuttle}
+    - {name: hub_torque, type: reference_body}
     - {name: distributed, type: distributed}
 simulation:
   equations: quasi_modal
