@@ -34,7 +34,7 @@ scole_module(integrate SOURCES integrate/cvode_integrator.cpp integrate/compiled
 # Bit-identical to the library's vector and dense-matrix arithmetic: no contractions into FMAs.
 set_source_files_properties(integrate/compiled_vector_ops.cpp integrate/compiled_dense_ops.cpp
                             PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-scole_module(model SOURCES model/spacecraft.cpp model/statics.cpp model/modes.cpp
+scole_module(model SOURCES model/spacecraft.cpp model/statics.cpp model/modes.cpp model/member_loads.cpp
              DEPS scole::fe)
 scole_module(dynamics SOURCES dynamics/inertia_integrals.cpp dynamics/flexible_body.cpp dynamics/nonlinear_free.cpp dynamics/nonlinear_prescribed.cpp dynamics/nonlinear_lab.cpp dynamics/linearize.cpp dynamics/first_order.cpp
              DEPS scole::model scole::integrate)

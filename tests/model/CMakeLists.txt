@@ -1,2 +1,4 @@
 scole_test(model_scole_test scole_test.cpp)
 scole_test(model_linearization_test linearization_test.cpp)
+scole_test(model_member_loads_test member_loads_test.cpp)
+scole_test(model_load_station_config_test load_station_config_test.cpp)
