@@ -45,11 +45,13 @@ ElementState StateOf(const Spacecraft& sc, const fe::MeshElement& e, const Motio
 
 // Absolute acceleration of the material point at xi, body components:
 // a_O + alpha x rho + omega x (omega x rho) + 2 omega x u' + u'', rho = b + u.
-Vec3 AccelerationAt(const fe::BeamElement& b, double xi, const ElementState& s, const MotionSample& m) {
+// With gravity g, a - g: the weight is a distributed load, m (a - g) the d'Alembert load.
+Vec3 AccelerationAt(const fe::BeamElement& b, double xi, const ElementState& s, const MotionSample& m,
+                    const Vec3& g) {
   const Eigen::Matrix<double, 3, 12> N = b.Shape(xi);
   const Vec3 rho = N * (s.x + s.u);
   const Vec3& w = m.angular_velocity;
-  return m.acceleration + m.angular_acceleration.cross(rho) + w.cross(w.cross(rho)) +
+  return m.acceleration - g + m.angular_acceleration.cross(rho) + w.cross(w.cross(rho)) +
          2.0 * w.cross(N * s.ud) + N * s.udd;
 }
 
@@ -64,11 +66,11 @@ double TwistAcceleration(const fe::BeamElement& b, double xi, const ElementState
 // The element's end loads P_e = K_e u_e + M_e a_e (+ K_G u_e): the loads its two nodes exert on
 // it, global DOF order (force, moment at n1; force, moment at n2). The consistent inertial load
 // is int N^T rho_m a ds (exact Gauss) plus the torsional inertia's RotaryMass term.
-fe::Vec12 EndLoads(const fe::BeamElement& b, const ElementState& s, const MotionSample& m) {
+fe::Vec12 EndLoads(const fe::BeamElement& b, const ElementState& s, const MotionSample& m, const Vec3& g) {
   const double rhoL = b.section().mass_per_length * b.length();
   fe::Vec12 P = b.Stiffness() * s.u;
-  for (int g = 0; g < 4; ++g)
-    P.noalias() += (rhoL * kGw[g]) * b.Shape(kGx[g]).transpose() * AccelerationAt(b, kGx[g], s, m);
+  for (int k = 0; k < 4; ++k)
+    P.noalias() += (rhoL * kGw[k]) * b.Shape(kGx[k]).transpose() * AccelerationAt(b, kGx[k], s, m, g);
   fe::Vec12 r = fe::Vec12::Zero();
   r.segment<3>(3) = m.angular_acceleration + s.udd.segment<3>(3);
   r.segment<3>(9) = m.angular_acceleration + s.udd.segment<3>(9);
@@ -80,7 +82,7 @@ fe::Vec12 EndLoads(const fe::BeamElement& b, const ElementState& s, const Motion
 // piece [0, xi], body components, by the piece's d'Alembert statics: P1 + F_cut = int rho_m a,
 // M1 + (x1 - c) x P1 + M_cut = int (x - c) x rho_m a + int rho_m r^2 (twist acceleration) e_x.
 std::pair<Vec3, Vec3> PieceCut(const fe::BeamElement& b, double xi, const ElementState& s, const MotionSample& m,
-                               const fe::Vec12& P) {
+                               const Vec3& grav, const fe::Vec12& P) {
   const double L = b.length(), rho = b.section().mass_per_length;
   const Vec3 ex = b.rotation().row(0).transpose();
   const Vec3 x1 = s.x.segment<3>(0), c = x1 + xi * L * ex;
@@ -89,7 +91,7 @@ std::pair<Vec3, Vec3> PieceCut(const fe::BeamElement& b, double xi, const Elemen
   if (xi <= 0) return {F, M};
   for (int g = 0; g < 4; ++g) {
     const double sg = xi * kGx[g], wg = xi * kGw[g] * L * rho;
-    const Vec3 f = wg * AccelerationAt(b, sg, s, m);
+    const Vec3 f = wg * AccelerationAt(b, sg, s, m, grav);
     F += f;
     M += (x1 + sg * L * ex - c).cross(f) + (wg * b.section().polar_gyration_sq * TwistAcceleration(b, sg, s, m)) * ex;
   }
@@ -157,39 +159,39 @@ InertialPreload::InertialPreload(const Spacecraft& sc) {
   }
 }
 
-AxialPreload InertialPreload::At(const MotionSample& m) const {
+std::vector<double> InertialPreload::At(const MotionSample& m) const {
   const Vec3& a = m.acceleration;
   const Vec3& al = m.angular_acceleration;
   const Vec3& w = m.angular_velocity;
   const double c[12] = {a[0],        a[1],        a[2],        al[0],       al[1],       al[2],
                         w[0] * w[0], w[1] * w[1], w[2] * w[2], w[0] * w[1], w[0] * w[2], w[1] * w[2]};
-  AxialPreload p;
-  p.axial_force.assign(basis_[0].size(), 0.0);
+  std::vector<double> N(basis_[0].size(), 0.0);
   for (int b = 0; b < 12; ++b)
     if (c[b] != 0.0)
-      for (std::size_t e = 0; e < p.axial_force.size(); ++e) p.axial_force[e] += c[b] * basis_[b][e];
-  return p;
+      for (std::size_t e = 0; e < N.size(); ++e) N[e] += c[b] * basis_[b][e];
+  return N;
 }
 
 InternalLoads ElementLoads(const Spacecraft& sc, int element, double xi, const MotionSample& sample,
-                           const AxialPreload& preload) {
+                           const MemberLoadOptions& options) {
   const auto& elements = sc.mesh().elements;
   if (element < 0 || element >= static_cast<int>(elements.size()) || !(xi >= 0.0 && xi <= 1.0))
     throw std::invalid_argument("ElementLoads: element index or xi out of range");
   if (sample.u.size() != sc.num_full() || sample.u_dot.size() != sc.num_full() ||
       sample.u_ddot.size() != sc.num_full())
     throw std::invalid_argument("ElementLoads: the sample's u, u_dot, u_ddot must have size num_full()");
-  if (!preload.axial_force.empty() && preload.axial_force.size() != elements.size())
+  const std::vector<double>& preload = options.axial_preload;
+  if (!preload.empty() && preload.size() != elements.size())
     throw std::invalid_argument("ElementLoads: the preload needs one axial force per mesh element");
   const fe::MeshElement& e = elements[element];
   const fe::BeamElement& b = e.beam;
   const ElementState s = StateOf(sc, e, sample);
-  const fe::Vec12 P = EndLoads(b, s, sample);
-  auto [F, M] = PieceCut(b, xi, s, sample, P);
-  if (!preload.axial_force.empty() && preload.axial_force[element] != 0.0) {
+  const fe::Vec12 P = EndLoads(b, s, sample, options.gravity);
+  auto [F, M] = PieceCut(b, xi, s, sample, options.gravity, P);
+  if (!preload.empty() && preload[element] != 0.0) {
     // The preload's end loads, -g1 at xi = 0 and g2 at xi = 1 in the cut's convention,
     // interpolated linearly inside (docs/theory.md Sec. 13).
-    const fe::Vec12 g = b.GeometricStiffness(preload.axial_force[element]) * s.u;
+    const fe::Vec12 g = b.GeometricStiffness(preload[element]) * s.u;
     F += -(1 - xi) * g.segment<3>(0) + xi * g.segment<3>(6);
     M += -(1 - xi) * g.segment<3>(3) + xi * g.segment<3>(9);
   }
@@ -207,7 +209,7 @@ InternalLoads ElementLoads(const Spacecraft& sc, int element, double xi, const M
 }
 
 InternalLoads MemberLoads(const Spacecraft& sc, const MemberStation& station, const MotionSample& sample,
-                          const AxialPreload& preload) {
+                          const MemberLoadOptions& options) {
   // The member's elements, in order from its `from` end (fe::Mesh::AddMember).
   std::vector<int> ids;
   const auto& elements = sc.mesh().elements;
@@ -218,7 +220,7 @@ InternalLoads MemberLoads(const Spacecraft& sc, const MemberStation& station, co
   const int n = static_cast<int>(ids.size());
   const double s = station.at * n;
   const int k = std::min(static_cast<int>(std::floor(s)), n - 1);
-  return ElementLoads(sc, ids[k], std::clamp(s - k, 0.0, 1.0), sample, preload);
+  return ElementLoads(sc, ids[k], std::clamp(s - k, 0.0, 1.0), sample, options);
 }
 
 }  // namespace scole::model

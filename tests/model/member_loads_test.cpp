@@ -101,6 +101,67 @@ TEST(MemberLoads, ClampedBeamUnderStaticTipLoad) {
   EXPECT_NEAR(mid.moment_y, 7.0 * L / 2 + C.y(), tol);
 }
 
+TEST(MemberLoads, ObliqueCantileverLoadsAreInTheMembersLocalAxes) {
+  // The same tip load on a cantilever along an oblique direction with a reference vector: the
+  // loads are R F and R (C + (tip - c) x F) with R the element's rotation (rows x, y, z: x
+  // along the member, y the reference made normal to x, z = x * y). Tolerance as above.
+  model::ModelSpec spec = testing::HubCantilever(3, 1.0);
+  const Vec3 tip_x = Vec3(1.0, -2.0, 0.5);
+  spec.points[1].x = tip_x;
+  spec.members[0].reference = Vec3(0.3, 1.0, 2.0);
+  const model::Spacecraft sc = Build(spec);
+  const Vec3 ex = tip_x.normalized();
+  Vec3 ey = Vec3(0.3, 1.0, 2.0) - Vec3(0.3, 1.0, 2.0).dot(ex) * ex;
+  ey.normalize();
+  Mat3 R;
+  R.row(0) = ex;
+  R.row(1) = ey;
+  R.row(2) = ex.cross(ey);
+  const Vec3 F(-1.0, 4.0, 2.5), C(0.7, 0.2, -1.1);
+  const int tip = NodeAt(sc, tip_x);
+  Vec f = Vec::Zero(sc.num_full());
+  f.segment<3>(6 * tip) = F;
+  f.segment<3>(6 * tip + 3) = C;
+  MotionSample m = AtRest(sc);
+  m.u = StaticDisplacement(sc, sc.full_stiffness(), f);
+  const double tol = 1e-11 * (F.norm() + C.norm());
+  for (double at : {0.0, 0.5, 1.0}) {
+    const auto l = MemberLoads(sc, model::ResolveMemberStation(sc, "beam", at), m);
+    EXPECT_LT((l.axes - R).norm(), 1e-15);
+    EXPECT_LT((l.Force() - R * F).norm(), tol) << "at " << at;
+    EXPECT_LT((l.Moment() - R * (C + (tip_x - at * tip_x).cross(F))).norm(), tol) << "at " << at;
+  }
+}
+
+TEST(MemberLoads, CantileverUnderGravityCarriesItsWeight) {
+  // Gravity g along -z0 on the cantilever of ClampedBeam... (m = 1 per length, L = 2), static
+  // sag K u = int N^T m g; with the gravity option the weight is a distributed load, so the
+  // part beyond x weighs m g (L - x): V_z = -m g (L - x), M_y = m g (L - x)^2 / 2, exact at
+  // every station (the Hermite solution is nodally exact for a uniform load, the element ends
+  // are exact, and the piece statics integrates the uniform load exactly). Without the option
+  // (gravity only in the displacements and as nodal loads) the root misses the root element's
+  // consistent share of the weight at the root node, m g h / 2 (docs/theory.md Sec. 13).
+  const double L = 2.0, g = 9.81;
+  const model::Spacecraft sc = Build(testing::HubCantilever(4, L));
+  const Vec3 grav(0, 0, -g);
+  const SpMat M = fe::AssembleMass(sc.mesh(), sc.num_full());
+  Vec field = Vec::Zero(sc.num_full());
+  for (int i = 0; i < sc.mesh().num_nodes(); ++i) field.segment<3>(6 * i) = grav;
+  MotionSample m = AtRest(sc);
+  m.u = StaticDisplacement(sc, sc.full_stiffness(), M * field);
+  const model::MemberLoadOptions with_gravity{{}, grav};
+  const double tol = 1e-11 * g * L * L;
+  for (double at : {0.0, 0.3, 0.5, 0.9, 1.0}) {
+    const auto l = MemberLoads(sc, model::ResolveMemberStation(sc, "beam", at), m, with_gravity);
+    const double rest = L - at * L;
+    EXPECT_NEAR(l.shear_z, -g * rest, tol) << "at " << at;
+    EXPECT_NEAR(l.moment_y, g * rest * rest / 2, tol) << "at " << at;
+    for (double v : {l.axial, l.shear_y, l.torque, l.moment_z}) EXPECT_NEAR(v, 0.0, tol);
+  }
+  const auto bare = MemberLoads(sc, model::ResolveMemberStation(sc, "beam", 0.0), m);
+  EXPECT_NEAR(bare.shear_z, -g * L + g * (L / 4) / 2, tol);
+}
+
 TEST(MemberLoads, SpinningBeamRootAxialForceIsTheCentrifugalLoad) {
   // A beam along x0 from O spinning about z0 at Omega in its steady state: the elastic
   // equation K u + int N^T m (w x (w x (b + u))) = 0, solved exactly (the centrifugal load of
@@ -183,7 +244,7 @@ struct GeneralMotion {
     m.f_external.segment<6>(6 * knee) << rnd3(), rnd3();
     KG = SpMat(nf, nf);
     if (with_preload) {
-      N = model::InertialPreload(sc).At(m).axial_force;
+      N = model::InertialPreload(sc).At(m);
       KG = fe::AssembleGeometricStiffness(sc.mesh(), N, nf);
     }
     const SpMat M = fe::AssembleMass(sc.mesh(), nf);  // elements and point masses, no body
@@ -199,7 +260,7 @@ struct GeneralMotion {
     m.u_ddot = P * ldlt.solve(rhs);
     f_inertial = f0 + M * m.u_ddot;
   }
-  model::AxialPreload Preload() const { return {N}; }
+  model::MemberLoadOptions Preload() const { return {N, Vec3::Zero()}; }
   // Scale of the terms that cancel: the elastic forces.
   double Scale() const { return (sc.full_stiffness() * m.u).norm() + m.f_external.norm(); }
 };
@@ -214,7 +275,7 @@ TEST_P(AppendageEquilibrium, RootLoadsBalanceTheInertialAndExternalLoads) {
   // the bent members (its force part is zero). Exact when the FE equations hold, for any state
   // that satisfies them; a random u'' would not (the nodes' residuals would add to the roots).
   const GeneralMotion g(GetParam());
-  const model::AxialPreload pre = g.Preload();
+  const model::MemberLoadOptions pre = g.Preload();
   Resultant roots;
   for (const char* arm : {"arm1", "arm2a"}) {
     const Resultant r = ToBody(MemberLoads(g.sc, model::ResolveMemberStation(g.sc, arm, 0.0), g.m, pre));
@@ -252,7 +313,7 @@ TEST_P(AppendageEquilibrium, LoadsAreContinuousAtANodeAndCarryTheNodalLoads) {
   // tip node passes on: its external load minus the tip mass's inertial force (the node's
   // equation), expressed in the element's axes.
   const GeneralMotion g(GetParam());
-  const model::AxialPreload pre = g.Preload();
+  const model::MemberLoadOptions pre = g.Preload();
   // As in RootLoadsBalance...: round-off of the elastic forces (measured 1e-16 of them).
   const double tol = 1e-12 * g.Scale();
   const auto& els = g.sc.mesh().elements;
@@ -315,7 +376,7 @@ TEST(MemberLoads, InertialPreloadIsTheCentrifugalTension) {
   const model::Spacecraft sc = Build(testing::HubCantilever(n, L));
   MotionSample m = AtRest(sc);
   m.angular_velocity = Vec3(0, 0, Omega);
-  const auto N = model::InertialPreload(sc).At(m).axial_force;
+  const auto N = model::InertialPreload(sc).At(m);
   ASSERT_EQ(N.size(), static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) {
     const double x1 = k * L / n, x2 = (k + 1) * L / n;

@@ -3,7 +3,7 @@
 /// Member internal loads at a station along a member (docs/theory.md Sec. 13, docs/results.md
 /// "Member internal loads"): axial force, two shears, torque and two bending moments in the
 /// element's local axes, from the element's own equilibrium at one motion sample,
-///   P_e = K_e u_e + M_e a_e  (+ K_G,e(N_e) u_e with an axial preload),
+///   P_e = K_e u_e + M_e a_e  (+ K_G,e(N_e) u_e with an axial preload; - the weight with gravity),
 /// u_e the element's elastic nodal displacements and a_e the absolute acceleration of its
 /// material points, a = a_O + alpha x rho + omega x (omega x rho) + 2 omega x u' + u'',
 /// rho = b + u (b undeformed), integrated with the element's shape functions.
@@ -58,11 +58,18 @@ struct InternalLoads {
   Vec3 Moment() const { return {torque, moment_y, moment_z}; }
 };
 
-/// Axial forces whose geometric stiffness K_G (fe::BeamElement::GeometricStiffness) is added
-/// to the elements' end loads, as the consistent-stiffening equations of motion add it to the
-/// elastic equation (docs/theory.md Secs. 7a, 13). Empty: none (the conventional equations).
-struct AxialPreload {
-  std::vector<double> axial_force;  ///< per mesh element, tension positive [force]
+/// What, beyond the motion sample, the loads take into account (docs/theory.md Sec. 13).
+struct MemberLoadOptions {
+  /// Axial forces whose geometric stiffness K_G (fe::BeamElement::GeometricStiffness) is added
+  /// to the elements' end loads, as the consistent-stiffening equations of motion add it to
+  /// the elastic equation (docs/theory.md Sec. 7a): per mesh element, tension positive
+  /// [force] (InertialPreload::At). Empty: none (the conventional equations).
+  std::vector<double> axial_preload;
+  /// A uniform gravity field acting on the members' material, body components
+  /// [length/s^2] (the laboratory: GravityEquilibrium::gravity). It enters as a distributed
+  /// load, exactly (a - gravity in place of a); gravity given as nodal forces in
+  /// MotionSample::f_external is not seen by the loads (nodal loads act on the nodes).
+  Vec3 gravity = Vec3::Zero();
 };
 
 /// The member axial forces of the clamped appendage under the d'Alembert loads of a rigid
@@ -74,8 +81,9 @@ class InertialPreload {
   /// Throws NumericalError if the appendage stiffness is singular.
   explicit InertialPreload(const Spacecraft& sc);
   /// The preload for the rigid motion of `sample` (its acceleration, angular acceleration and
-  /// angular velocity); per mesh element, zero on elements outside the appendage.
-  AxialPreload At(const MotionSample& sample) const;
+  /// angular velocity), for MemberLoadOptions::axial_preload: per mesh element, zero on
+  /// elements outside the appendage [force].
+  std::vector<double> At(const MotionSample& sample) const;
 
  private:
   std::vector<std::vector<double>> basis_;  // 12 x elements: a_O (3), alpha (3), w_k w_l (6)
@@ -86,13 +94,14 @@ class InertialPreload {
 /// the element's equilibrium; inside, the statics of the piece [0, xi] under the element's
 /// inertial loads (the K_G part interpolated linearly: docs/theory.md Sec. 13).
 /// `sample.u`, `u_dot`, `u_ddot` have size sc.num_full(); `sample.f_external` is not used
-/// (concentrated nodal loads act on the nodes, not on the elements).
+/// (concentrated nodal loads act on the nodes, not on the elements). Throws
+/// std::invalid_argument for an element or xi out of range or vectors of the wrong size.
 InternalLoads ElementLoads(const Spacecraft& sc, int element, double xi, const MotionSample& sample,
-                           const AxialPreload& preload = {});
+                           const MemberLoadOptions& options = {});
 
 /// Internal loads at `station` for the motion `sample` (file comment): ElementLoads of the
 /// element that contains the station.
 InternalLoads MemberLoads(const Spacecraft& sc, const MemberStation& station, const MotionSample& sample,
-                          const AxialPreload& preload = {});
+                          const MemberLoadOptions& options = {});
 
 }  // namespace scole::model
