@@ -11,6 +11,7 @@
 
 #include "../dynamics/test_models.hpp"
 #include "scole/fe/assembly.hpp"
+#include "scole/io/model_file.hpp"
 #include "scole/math/skew.hpp"
 #include "scole/model/member_loads.hpp"
 
@@ -339,6 +340,33 @@ TEST_P(AppendageEquilibrium, LoadsAreContinuousAtANodeAndCarryTheNodalLoads) {
   EXPECT_LT((tip.axes.transpose() * tip.Force() - (f.head<3>() - 0.3 * a)).norm(), tol);
   EXPECT_LT((tip.axes.transpose() * tip.Moment() - f.tail<3>()).norm(), tol);
   EXPECT_GT(a.norm(), 0.1);
+}
+
+TEST(MemberLoads, ScoleMastRootCarriesTheAppendageUnderASteadyAcceleration) {
+  // The SCOLE model (data/models/scole.yaml, free space) accelerated steadily at a_O (1 g
+  // along -z0 and some x0): the appendage (mast, the antenna's spokes and rim, a closed and
+  // statically indeterminate frame) in quasi-static equilibrium K u = -int N^T m a_O. The mast
+  // root A is its only connection to the shuttle, so the loads at mast_upper's `at: 0` are
+  // minus its mass times a_O, and their moment about O is -S_A x a_O (S_A its first moment,
+  // undeformed). 1e-9 of m_A |a_O| |S_A / m_A|: round-off (measured 5e-11 on the moment: the
+  // stiff axial terms of the mast and antenna, EA/h ~ 4e6 lb/ft, cancel down to loads of ~10
+  // lb).
+  const model::Spacecraft sc =
+      model::Spacecraft::Build(io::LoadModel(std::string(SCOLE_SOURCE_DIR) + "/data/models/scole.yaml"), {});
+  const Vec3 a(3.0, 0.0, -32.174);  // [ft/s^2]
+  const SpMat M = fe::AssembleMass(sc.mesh(), sc.num_full());
+  const Mat E = sc.RigidField(Vec3::Zero());
+  MotionSample m = AtRest(sc);
+  m.acceleration = a;
+  m.u = StaticDisplacement(sc, sc.full_stiffness(), -(M * Vec(E.leftCols(3) * a)));
+  const Mat Et = E.leftCols(3).transpose() * M;
+  const double mass = (Et * E.leftCols(3))(0, 0);
+  const Vec3 S = Et * Positions(sc);
+  const Resultant r = ToBody(MemberLoads(sc, model::ResolveMemberStation(sc, "mast_upper", 0.0), m));
+  const double scale = mass * a.norm() * (S.norm() / mass);
+  EXPECT_LT((r.force + mass * a).norm(), 1e-9 * scale) << r.force.transpose();
+  EXPECT_LT((r.moment + S.cross(a)).norm(), 1e-9 * scale) << r.moment.transpose();
+  EXPECT_GT(mass, 0.2);  // the appendage: mast, antenna frame and the mast's extra mass [slug]
 }
 
 TEST(MemberLoads, StationsAreResolvedFromNamesWithInputErrors) {
