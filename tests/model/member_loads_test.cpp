@@ -393,6 +393,73 @@ TEST(MemberLoads, StationsAreResolvedFromNamesWithInputErrors) {
   }
 }
 
+TEST(MemberLoads, SpinningBeamLoadsNeedTheCentrifugalTension) {
+  // The beam along x0 spinning about z0 at Omega (centrifugal tension N0 = m Omega^2 L^2 / 2,
+  // N0 L^2 / EI = 1.44: strong stiffening) with a static tip force -P z0 out of its plane, in
+  // the steady state of the consistently stiffened equations: (K + C) u = -C b in plane,
+  // (K + K_G[N]) u = f out of plane, N = InertialPreload.
+  // Shear: the part beyond mid-span has no z load but the tip force, so the z force at the cut,
+  // in the undeformed local axes, is V_z = -P: exact with the preload's K_G (round-off, 1e-9).
+  // Without it the loads miss the tension's transverse component N w' (30 % of P here): their
+  // V_z is about the shear normal to the bent axis, -P + N |w'|, to 10 % of N w' (8 % at 4
+  // elements, 0.4 % at 16: the consistent K_G's error, second order in h).
+  // Moment: in the deformed geometry the root carries the tip force's moment and that of the
+  // centrifugal forces at the bent positions,
+  //   M_y(0) = P (L + u_x(L)) + int m Omega^2 (s + u_x) w(s) ds    (w < 0: less than P L);
+  // EI kappa of the elements gives it with or without K_G, converging as h^2; the K_G end
+  // moments make the error 3.7 times smaller (2.1e-3, 5.2e-4, 1.4e-4 of P L for 4, 8, 16
+  // elements, against 7.2e-3, 1.9e-3, 5.0e-4 without).
+  const double L = 2.0, Omega = 3.0, P = 0.5;
+  const Vec3 w(0, 0, Omega);
+  const Mat3 A = math::Cross(w) * math::Cross(w);
+  double previous = 1.0;
+  for (int n : {4, 8, 16}) {
+    const model::Spacecraft sc = Build(testing::HubCantilever(n, L));
+    const SpMat Pq = AppendageSelector(sc);
+    MotionSample m = AtRest(sc);
+    m.angular_velocity = w;
+    const std::vector<double> N = model::InertialPreload(sc).At(m);
+    Mat C(sc.num_q(), sc.num_q());
+    for (int j = 0; j < sc.num_q(); ++j)
+      C.col(j) = Pq.transpose() * fe::AssembleFieldLoads(sc.mesh(), A, Vec(Pq.col(j)));
+    const SpMat K = sc.full_stiffness() + fe::AssembleGeometricStiffness(sc.mesh(), N, sc.num_full());
+    const int tip = NodeAt(sc, Vec3(L, 0, 0));
+    Vec f = -fe::AssembleFieldLoads(sc.mesh(), A, Positions(sc));
+    f[6 * tip + 2] -= P;
+    m.u = Pq * Vec((Mat(Pq.transpose() * K * Pq) + C).ldlt().solve(Pq.transpose() * f));
+    double centrifugal = 0;  // int m Omega^2 (s + u_x) w ds, exact Gauss on the cubic field
+    for (const auto& e : sc.mesh().elements) {
+      fe::Vec12 x = fe::Vec12::Zero(), ue;
+      x.segment<3>(0) = sc.mesh().nodes[e.n1];
+      x.segment<3>(6) = sc.mesh().nodes[e.n2];
+      const auto d = fe::ElementDofs(e);
+      for (int k = 0; k < 12; ++k) ue[k] = m.u[d[k]];
+      for (double xi : {0.0694318442029737, 0.3300094782075719, 0.6699905217924281, 0.9305681557970263}) {
+        const double wt = (xi < 0.2 || xi > 0.8) ? 0.1739274225687269 : 0.3260725774312731;
+        const Vec3 r = e.beam.Shape(xi) * (x + ue);
+        centrifugal += wt * e.beam.length() * Omega * Omega * r.x() * r.z();
+      }
+    }
+    EXPECT_LT(centrifugal, -0.1 * P * L);  // the stiffening is strong here
+    const model::MemberLoadOptions stiffened{N, Vec3::Zero()};
+    const auto root = model::ResolveMemberStation(sc, "beam", 0.0);
+    const double expected = P * (L + m.u[6 * tip]) + centrifugal;
+    const double error = std::abs(MemberLoads(sc, root, m, stiffened).moment_y - expected) / (P * L);
+    const double error_without = std::abs(MemberLoads(sc, root, m).moment_y - expected) / (P * L);
+    EXPECT_LT(error, previous / 3) << n << " elements";
+    EXPECT_LT(error, 0.5 * error_without) << n << " elements";
+    previous = error;
+
+    const auto mid = model::ResolveMemberStation(sc, "beam", 0.5);
+    const int node = NodeAt(sc, Vec3(L / 2, 0, 0));
+    const double Nw = Omega * Omega * (L * L - L * L / 4) / 2 * (-m.u[6 * node + 4]);  // N w', w' = -th_y
+    const double V = MemberLoads(sc, mid, m, stiffened).shear_z, V_without = MemberLoads(sc, mid, m).shear_z;
+    EXPECT_NEAR(V, -P, 1e-9 * P);
+    EXPECT_NEAR(V_without - V, -Nw, 0.1 * std::abs(Nw)) << n << " elements";
+    EXPECT_GT(std::abs(Nw), 0.2 * P);
+  }
+}
+
 TEST(MemberLoads, InertialPreloadIsTheCentrifugalTension) {
   // The preload of a spin Omega about z0 for the beam along x0 from O: the static tension of
   // the clamped beam under the centrifugal load of the undeformed positions, m Omega^2 (L^2 -
