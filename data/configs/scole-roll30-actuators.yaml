@@ -61,3 +61,10 @@ output:
     amplification: 20
     width: 1024
     height: 768
+  # The antenna's centre (the hub H) and the boresight: the normal of the antenna plane at H,
+  # z0 (docs/scole-geometry.md); history.csv 'hub ...', 'boresight error ...', summary.json
+  # sensors.hub, pointing.boresight (docs/results.md, "Sensors", "Attitude and pointing").
+  sensors:
+    - {name: hub, point: H, measure: [displacement, acceleration]}   # body axes
+  pointing:
+    - {name: boresight, point: H, direction: z}

@@ -7,3 +7,5 @@ scole_test(sim_format_test format_test.cpp)
 scole_test(sim_build_cache_test build_cache_test.cpp)
 scole_test(sim_prescribed_drive_test prescribed_drive_test.cpp)
 scole_test(sim_mode_clusters_test mode_clusters_test.cpp)
+scole_test(sim_sensors_test sensors_test.cpp)
+target_include_directories(sim_sensors_test PRIVATE ${PROJECT_SOURCE_DIR}/src)  # sim/jobs/probes.hpp

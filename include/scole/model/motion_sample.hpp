@@ -28,7 +28,10 @@ struct MotionSample {
   /// [length, rad].
   Vec u, u_dot, u_ddot;
   /// External forces and moments on the nodes (actuators, gravity), body components, same
-  /// layout as u [force, force length]; empty: none.
+  /// layout as u [force, force length]; empty: not given. Filled in free space: the actuation
+  /// scheme's loads on the plan (maneuver::Actuation::Loads, the reference body's share at its
+  /// DOFs; a prescribed drive: the drive's force and moment at O there). Empty in orbit and the
+  /// laboratory (gravity is not included yet).
   Vec f_external;
 };
 

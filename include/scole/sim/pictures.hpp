@@ -51,6 +51,17 @@ struct PlotData {
   /// Frozen eigenvalues (Tables 5-6): rows = eigen_times, columns = modes. May be empty.
   std::vector<double> eigen_times;
   Mat eigen_real_parts, eigen_frequencies_hz;
+  /// Sensor and pointing histories (output.sensors, output.pointing): one figure each, a panel
+  /// per quantity, a curve per scheme (named). May be empty.
+  struct ProbePanel {
+    std::string title, y_label;
+    std::vector<std::pair<std::string, std::vector<double>>> series;  ///< (scheme, one value per time)
+  };
+  struct ProbeFigure {
+    std::string file, title;  ///< the PNG's name (plot-*.png) and its title
+    std::vector<ProbePanel> panels;
+  };
+  std::vector<ProbeFigure> probe_figures;
 };
 
 /// What to draw (the `output:` section of a scenario, docs/config.md).

@@ -198,6 +198,49 @@ struct ActuationConfig {
   std::vector<maneuver::SchemeSpec> schemes;
 };
 
+/// One sensor of `output.sensors` (docs/config.md): a model point or a station along a
+/// member, what it measures and in which axes (the columns: docs/results.md, "Sensors").
+struct SensorConfig {
+  /// What a sensor may measure and the axes it may report in (the lists' allowed words).
+  static constexpr const char* kMeasures[3] = {"displacement", "velocity", "acceleration"};
+  static constexpr const char* kFrames[2] = {"body", "inertial"};
+  std::string name;
+  std::optional<std::string> point;   ///< a model point: a mesh node, or attached to the reference body
+  std::optional<std::string> member;  ///< or a member (not the suspension's), with `at`
+  std::optional<double> at;           ///< fraction of the member's length from its `from` end, 0..1
+  std::vector<std::string> measure{"displacement", "velocity", "acceleration"};
+  std::vector<std::string> frame{"body"};
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit(Key("name", &name, {.required = true}));
+    a.Visit(Key("point", &point));
+    a.Visit(Key("member", &member));
+    a.Visit(Key("at", &at), member.has_value(),
+            Misplaced{true, "'at' is the station along a member", "member: NAME with at, or point: NAME alone"});
+    a.Visit(SCOLE_NVP(measure));
+    a.Visit(SCOLE_NVP(frame));
+  }
+  /// Throws InputError (relative key): point and member both or neither, `at` missing or
+  /// outside [0, 1], an empty, repeated or unknown measure or frame.
+  void Validate() const;
+  bool Measures(const std::string& what) const;  ///< `what` is in `measure`
+  bool In(const std::string& frame_name) const;  ///< `frame_name` is in `frame`
+};
+
+/// One line of sight of `output.pointing` (docs/config.md): a direction fixed in the structure
+/// at a model point; its error against the planned attitude is reported.
+struct PointingConfig {
+  std::string name;
+  std::string point;              ///< a model point, as SensorConfig::point
+  Vec3 direction = Vec3::UnitZ(); ///< body frame (undeformed), stored unit
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit(Key("name", &name, {.required = true}));
+    a.Visit(Key("point", &point, {.required = true}));
+    a.Visit(Key("direction", &direction, {.form = Form::kAxis, .required = true}));
+  }
+};
+
 /// Values the paper prints, to show beside the results (data/reference/*.yaml).
 struct PaperReference {
   std::string source;
@@ -222,6 +265,8 @@ struct Scenario {
   ManeuverConfig maneuver;
   ActuationConfig actuation;
   std::optional<PicturesConfig> pictures;  ///< the `output:` section, if any (pictures.hpp, docs/config.md)
+  std::vector<SensorConfig> sensors;       ///< output.sensors (checked against the model)
+  std::vector<PointingConfig> pointing;    ///< output.pointing (checked against the model)
 };
 
 /// Loads a scenario and the files it names, with `overrides` applied to the scenario's YAML

@@ -10,9 +10,26 @@ namespace scole::sim::jobs {
 
 SchemeRecorder::SchemeRecorder(const Plan& plan, const Built& built, RunRecord& record, std::size_t scheme,
                                const ProgressFn& progress)
-    : plan_(plan), spacecraft_(built.spacecraft()), record_(record), index_(scheme), progress_(progress) {
+    : plan_(plan),
+      spacecraft_(built.spacecraft()),
+      record_(record),
+      index_(scheme),
+      progress_(progress),
+      probes_(*plan.scenario, built.spacecraft()) {
   Pq_ = spacecraft_.T_deform().middleCols(spacecraft_.q_offset(), spacecraft_.num_q());
   u_full_.resize(spacecraft_.num_full());
+  if (first()) record_.probe_columns = probes_.columns();
+}
+
+void SchemeRecorder::SetElastic(const Vec& q_fe, const Vec& qd_fe, const Vec& qdd_fe) {
+  sample_.u = Pq_ * q_fe;
+  sample_.u_dot = Pq_ * qd_fe;
+  sample_.u_ddot = Pq_ * qdd_fe;
+}
+
+void SchemeRecorder::Sample(double t) {
+  sample_.time = t;
+  probes_.Add(sample_, scheme().probes);
 }
 
 void NoteRaisedCount(std::vector<std::string>& notes, const std::string& key, int asked, int used) {

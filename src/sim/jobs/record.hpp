@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "plan.hpp"
+#include "probes.hpp"
 #include "scole/sim/pictures.hpp"
 #include "scole/sim/simulation_job.hpp"
 
@@ -33,6 +34,7 @@ struct SchemeRecord {
   /// Prescribed drive: what it supplies at the record's times, [force | moment about P (orbit: O)], body frame.
   std::vector<Vec6> drive;
   SchemeMotion motion;          ///< for the pictures (when Plan::record_motion)
+  ProbeRecord probes;           ///< sensors, lines of sight, attitude (RunRecord::probe_columns)
 };
 
 /// The matrices of Eq. 50 (or its linearised orbit/laboratory counterpart) at one instant.
@@ -67,6 +69,7 @@ struct RunRecord {
   std::optional<EigenHistory> eigen;
   std::vector<MatrixSet> matrices;  ///< exported (orbit, laboratory: from the linearisation)
   std::vector<std::string> notes;   ///< summary.json `notes` and stderr (NoteRaisedCount)
+  std::vector<ProbeColumn> probe_columns;  ///< what SchemeRecord::probes holds (empty: nothing sampled)
 };
 
 /// An empty record with one SchemeRecord per scheme of the plan, named.
@@ -87,6 +90,14 @@ class SchemeRecorder {
   void Drive(const Vec6& at_O);
   SchemeRecord& scheme() { return record_.schemes[index_]; }
   bool first() const { return index_ == 0; }
+  /// The scenario asks for sensors or pointing: build a MotionSample per output time (else
+  /// not: no cost). The run fills sample() (SetElastic for u, u', u'') and calls Sample().
+  bool sampling() const { return probes_.any(); }
+  model::MotionSample& sample() { return sample_; }
+  /// The sample's u, u', u'' from the FE appendage coordinates and their rates (size integrals().n).
+  void SetElastic(const Vec& q_fe, const Vec& qd_fe, const Vec& qdd_fe);
+  /// Records the sample at time t (probes.hpp).
+  void Sample(double t);
 
  private:
   const Plan& plan_;
@@ -96,6 +107,8 @@ class SchemeRecorder {
   const ProgressFn& progress_;
   SpMat Pq_;  // FE appendage displacements of q
   Vec u_full_;
+  Probes probes_;
+  model::MotionSample sample_;
 };
 
 /// Adds the note of a mode count raised from `asked` to `used` to keep a cluster of equal

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "probes.hpp"
 #include "runs.hpp"
 #include "scole/dynamics/linearize.hpp"
 #include "scole/dynamics/nonlinear_free.hpp"
@@ -84,6 +85,54 @@ Vec6 DriveOfLinearised(const dynamics::LinearizedMatrices& m, int q_at, const Ve
   return d;
 }
 
+// The sample of a linear run in free flight: the reference `r` (FreeReference, OrbitReference)
+// composed with x = [R_1 | beta | ...] (Eqs. 37-42) and its rates; q_FE and its rates given.
+void SampleFlight(const dynamics::RigidReference& r, double t, const Vec& x, const Vec& xd, const Vec& xdd,
+                  const Vec& q, const Vec& qd, const Vec& qdd, SchemeRecorder& rec) {
+  const Mat3 A0 = r.attitude.toRotationMatrix();
+  const auto p = FreePivot(A0, r.R, r.V, r.dV, r.w, r.dw, x.head<3>(), xd.head<3>(), xdd.head<3>());
+  ComposeRigid(A0, r.w, r.dw, x.segment<3>(3), xd.segment<3>(3), xdd.segment<3>(3), p, Vec3::Zero(), rec.sample());
+  rec.SetElastic(q, qd, qdd);
+  rec.Sample(t);
+}
+
+// The sample of a run whose rigid motion is the reference `r` itself (a prescribed drive).
+void SampleOnReference(const dynamics::RigidReference& r, double t, const Vec& q, const Vec& qd, const Vec& qdd,
+                       SchemeRecorder& rec) {
+  const Vec none = Vec::Zero(6);  // R_1 = beta = 0: the rigid coordinates are held on the reference
+  SampleFlight(r, t, none, none, none, q, qd, qdd, rec);
+}
+
+// The sample of the tabulated laboratory run: the reference about B composed with beta, B moved
+// by psi_B eta (the cable's perturbation), q about the hanging state.
+void SampleLab(const Plan& plan, const dynamics::LabModel& lab, const Vec3& pivot, double t, const Vec& x,
+               const Vec& xd, const Vec& xdd, int q_at, SchemeRecorder& rec) {
+  const dynamics::RigidReference r = LabReference(plan, t);
+  const int ne = static_cast<int>(lab.psi_B.cols()), nq = static_cast<int>(x.size()) - q_at;
+  Eigen::Matrix<double, 3, 3> p;
+  p.col(0) = pivot + lab.psi_B * x.head(ne);
+  p.col(1) = lab.psi_B * xd.head(ne);
+  p.col(2) = lab.psi_B * xdd.head(ne);
+  ComposeRigid(r.attitude.toRotationMatrix(), r.w, r.dw, x.segment<3>(ne), xd.segment<3>(ne), xdd.segment<3>(ne), p,
+               pivot, rec.sample());
+  auto fe = [&lab](const Vec& v) { return lab.basis.size() ? Vec(lab.basis * v) : v; };
+  rec.SetElastic(fe(x.tail(nq)), fe(xd.tail(nq)), fe(xdd.tail(nq)));
+  rec.Sample(t);
+}
+
+// The sample of the tabulated run's state y = [x | x'] (rates ydot): in the laboratory about
+// B (SampleLab), in orbit from OrbitReference, a prescribed drive on the reference itself.
+void SampleTabulated(const Plan& plan, const Built& built, const Linearisable& L, double t, const Vec& y,
+                     const Vec& ydot, SchemeRecorder& rec) {
+  const int N = static_cast<int>(y.size()) / 2, qa = plan.prescribed ? 0 : L.q_at;
+  const Vec x = y.head(N), xd = y.tail(N), xdd = ydot.tail(N);
+  if (plan.laboratory) return SampleLab(plan, *L.lab, built.spacecraft().pivot(), t, x, xd, xdd, L.q_at, rec);
+  auto fe = [&L](const Vec& v) { return L.Xq.size() ? Vec(L.Xq * v) : v; };
+  const Vec q = fe(x.segment(qa, L.nq)), qd = fe(xd.segment(qa, L.nq)), qdd = fe(xdd.segment(qa, L.nq));
+  if (plan.prescribed) return SampleOnReference(OrbitReference(plan, t), t, q, qd, qdd, rec);
+  SampleFlight(OrbitReference(plan, t), t, x, xd, xdd, q, qd, qdd, rec);
+}
+
 }  // namespace
 
 RunRecord RunTabulated(const Plan& plan, const Built& built, const ProgressFn& progress) {
@@ -144,11 +193,18 @@ RunRecord RunTabulated(const Plan& plan, const Built& built, const ProgressFn& p
     sys.Rhs(t, y, ydot);
     rec.Drive(DriveOfLinearised(tab[std::min<std::size_t>(2 * row++, tab.size() - 1)], L.q_at, y, ydot));
   };
+  auto sample = [&](double t, const Vec& y) {  // the motion at t, for the sensors and pointing
+    if (!rec.sampling()) return;
+    sys.Rhs(t, y, ydot);
+    SampleTabulated(plan, built, L, t, y, ydot, rec);
+  };
   rec.Row(0, vibration(y0));
   drive(0, y0);
+  sample(0, y0);
   const integrate::IntegrationResult res = cv.Integrate(0, y0, plan.output_times, [&](double t, const Vec& y) {
     rec.Row(t, vibration(y));
     drive(t, y);
+    sample(t, y);
     const Vec qr = y.segment(qa, L.nq);
     rec.Track(t, L.Xq.size() ? Vec(L.Xq * qr) : qr);
   });
@@ -326,6 +382,7 @@ void IntegrateLinearScheme(const Plan& plan, const Built& built, const FreeOpera
   R.motion.scheme = plan.schemes[k].name;
   if (act.U().size())
     for (const auto& a : plan.schemes[k].actuators) R.peak_commands.emplace_back(a.name, 0.0);
+  Vec ydot(ode.size());
   auto on_output = [&](double t, const Vec& y) {
     Vec x_full;
     if (ops.quasi) {
@@ -336,6 +393,15 @@ void IntegrateLinearScheme(const Plan& plan, const Built& built, const FreeOpera
       x_full = y.head(N);
     }
     rec.Track(t, x_full.tail(ii.n));
+    if (rec.sampling()) {
+      dynamics::ReferenceMotion rm;
+      plan.reference.Motion(t, rm);
+      rec.sample().f_external = act.Loads(RigidAccelerationOf(rm));  // open loop: on the plan
+      ode.Rhs(t, y, ydot);
+      const Vec xd = ops.quasi ? ops.quasi->Expand(y.tail(N)) : Vec(y.tail(N));
+      const Vec xdd = ops.quasi ? ops.quasi->Expand(ydot.tail(N)) : Vec(ydot.tail(N));
+      SampleFlight(FreeReference(plan, t), t, x_full, xd, xdd, x_full.tail(ii.n), xd.tail(ii.n), xdd.tail(ii.n), rec);
+    }
     dynamics::ReferenceMotion r;
     plan.reference.Motion(t, r);
     RecordForces(ops, act, Hf, r, rec, record);
@@ -395,6 +461,7 @@ void IntegratePrescribedScheme(const Plan& plan, const Built& built, const FreeO
   R.motion.scheme = plan.schemes[k].name;
   if (act.U().size())
     for (const auto& a : plan.schemes[k].actuators) R.peak_commands.emplace_back(a.name, 0.0);
+  Vec ydot(ode.size());
   auto on_output = [&](double t, const Vec& y) {
     const auto u = y.head(N), ud = y.tail(N);
     rec.Row(t, ops.Xc.size() ? 0.5 * u.dot(ops.Kv * u) + 0.5 * ud.dot(ops.Mv * ud) : VibrationEnergy(ii, u, ud));
@@ -402,7 +469,17 @@ void IntegratePrescribedScheme(const Plan& plan, const Built& built, const FreeO
     rec.Track(t, q);
     dynamics::ReferenceMotion r;
     plan.reference.Motion(t, r);
-    rec.Drive(drive.At(t, r, y));
+    const Vec6 at_O = drive.At(t, r, y);
+    rec.Drive(at_O);
+    if (rec.sampling()) {
+      // The scheme's loads on the structure; on the body, the drive's force and moment at O.
+      rec.sample().f_external = act.Loads(RigidAccelerationOf(r));
+      rec.sample().f_external.segment<6>(built.spacecraft().body_dof()) = at_O;
+      ode.Rhs(t, y, ydot);
+      const Vec qd = ops.Xc.size() ? Vec(ops.Xc * ud) : Vec(ud);
+      const Vec qdd = ops.Xc.size() ? Vec(ops.Xc * ydot.tail(N)) : Vec(ydot.tail(N));
+      SampleOnReference(FreeReference(plan, t), t, q, qd, qdd, rec);
+    }
     RecordForces(ops, act, Hf, r, rec, record);
     if (plan.record_motion) {
       Vec x_full = Vec::Zero(6 + ii.n);

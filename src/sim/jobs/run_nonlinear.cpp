@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "probes.hpp"
 #include "runs.hpp"
 #include "scole/dynamics/linearize.hpp"
 #include "scole/dynamics/nonlinear_free.hpp"
@@ -52,6 +53,46 @@ MomentTable LabShuttleMoment(const Plan& plan, dynamics::NonlinearLab& bare) {
   return table;
 }
 
+// The sample of the nonlinear laboratory state y (rates ydot): the exact rigid motion (B moved
+// by psi_B (eta - eta_0), the attitude of the quaternion), q about the hanging state q_0.
+void SampleLab(const Plan& plan, const dynamics::LabModel& lab, const Vec3& pivot, const dynamics::NonlinearLab& sys,
+               double t, const Vec& y, const Vec& ydot, SchemeRecorder& rec) {
+  model::MotionSample& s = rec.sample();
+  const int ne = sys.n_eta(), n = sys.n();
+  const Eigen::Quaterniond quat(y[sys.quat_at()], y[sys.quat_at() + 1], y[sys.quat_at() + 2], y[sys.quat_at() + 3]);
+  s.attitude = quat.normalized().toRotationMatrix();
+  s.planned_attitude = LabReference(plan, t).attitude.toRotationMatrix();
+  const Vec3 w = y.segment<3>(sys.w_at()), dw = ydot.segment<3>(sys.w_at());
+  s.angular_velocity = w;
+  s.angular_acceleration = dw;
+  const Vec3 B = pivot + sys.JointDisplacement(y), dB = lab.psi_B * y.segment(sys.etad_at(), ne),
+             ddB = lab.psi_B * ydot.segment(sys.etad_at(), ne);
+  s.origin = B - s.attitude * pivot;
+  s.velocity = s.attitude.transpose() * dB - w.cross(pivot);
+  s.acceleration = s.attitude.transpose() * ddB - dw.cross(pivot) - w.cross(w.cross(pivot));
+  auto fe = [&lab](const Vec& v) { return lab.basis.size() ? Vec(lab.basis * v) : v; };
+  rec.SetElastic(fe(y.segment(sys.q_at(), n) - lab.q0), fe(y.segment(sys.qd_at(), n)), fe(ydot.segment(sys.qd_at(), n)));
+  rec.Sample(t);
+}
+
+// The sample of the nonlinear free or orbiting state y (rates ydot of NonlinearFree), exact.
+void SampleFree(const Plan& plan, const dynamics::NonlinearFree& sys, const Mat& Xc, double t, const Vec& y,
+                const Vec& ydot, SchemeRecorder& rec) {
+  model::MotionSample& s = rec.sample();
+  const int n = sys.n();
+  s.attitude = Eigen::Quaterniond(y[3], y[4], y[5], y[6]).normalized().toRotationMatrix();
+  s.planned_attitude = (plan.orbit ? OrbitReference(plan, t) : FreeReference(plan, t)).attitude.toRotationMatrix();
+  s.origin = y.segment<3>(dynamics::NonlinearFree::kR);
+  const Vec3 V = y.segment<3>(sys.V_at()), w = y.segment<3>(sys.w_at());
+  s.velocity = V;
+  s.angular_velocity = w;
+  s.acceleration = ydot.segment<3>(sys.V_at()) + w.cross(V);  // V is the body-frame velocity of O
+  s.angular_acceleration = ydot.segment<3>(sys.w_at());
+  auto fe = [&Xc](const Vec& v) { return Xc.size() ? Vec(Xc * v) : v; };
+  rec.SetElastic(fe(y.segment(sys.q_at(), n)), fe(y.segment(sys.qd_at(), n)), fe(ydot.segment(sys.qd_at(), n)));
+  rec.Sample(t);
+}
+
 }  // namespace
 
 RunRecord RunLaboratory(const Plan& plan, const Built& built, const ProgressFn& progress) {
@@ -84,11 +125,19 @@ RunRecord RunLaboratory(const Plan& plan, const Built& built, const ProgressFn& 
   const double E_rest = sys.Energy(sys.Equilibrium()), E0 = sys.Energy(y0) - E_rest;
   integrate::CvodeIntegrator cv(sys, plan.solver);
   SchemeRecorder rec(plan, built, record, 0, progress);
+  Vec ydot(sys.size());
+  auto sample = [&](double t, const Vec& y) {
+    if (!rec.sampling()) return;
+    sys.Rhs(t, y, ydot);
+    SampleLab(plan, L, built.spacecraft().pivot(), sys, t, y, ydot, rec);
+  };
   rec.Row(0, sys.VibrationEnergy(y0), E0, sys.JointDisplacement(y0).norm());
+  sample(0, y0);
   const integrate::IntegrationResult res = cv.Integrate(0, y0, plan.output_times, [&](double t, const Vec& y) {
     const double E = sys.Energy(y) - E_rest;  // energy of the motion about the hanging state
     if (!plan.reference.profile && E0 > 0) record.energy_drift = std::max(record.energy_drift, std::abs(E - E0) / E0);
     rec.Row(t, sys.VibrationEnergy(y), E, sys.JointDisplacement(y).norm());
+    sample(t, y);
     const Vec qr = y.segment(sys.q_at(), sys.n());
     rec.Track(t, L.basis.size() ? Vec(L.basis * qr) : qr);
   });
@@ -189,8 +238,21 @@ void IntegrateFreeScheme(const Plan& plan, const Built& built, const dynamics::I
   const Vec3 H0 = sys.AngularMomentum(y0);
   integrate::CvodeIntegrator cv(sys, plan.solver);
   SchemeRecorder rec(plan, built, record, k, progress);
+  Vec ydot(sys.size());
+  auto sample = [&](double t, const Vec& y) {
+    if (!rec.sampling()) return;
+    if (!plan.orbit) {  // the scheme's loads, open loop on the plan (in orbit gravity acts too: not given)
+      dynamics::ReferenceMotion r;
+      plan.reference.Motion(t, r);
+      rec.sample().f_external = act.Loads({r.dV + r.w.cross(r.V), r.w, r.dw});
+    }
+    sys.Rhs(t, y, ydot);
+    SampleFree(plan, sys, Xc, t, y, ydot, rec);
+  };
   rec.Row(0, sys.VibrationEnergy(y0), E0, H0.norm());
+  sample(0, y0);
   const integrate::IntegrationResult res = cv.Integrate(0, y0, plan.output_times, [&](double t, const Vec& y) {
+    sample(t, y);
     const double E = sys.Energy(y);
     const Vec3 H = sys.AngularMomentum(y);
     if (plan.orbit) record.orbit->max_lvlh_angle = std::max(record.orbit->max_lvlh_angle, AngleFromLvlh(sys, y));
@@ -231,12 +293,34 @@ void IntegratePrescribedScheme(const Plan& plan, const Built& built, const dynam
   y0.head(sys.n()) = q0;
   integrate::CvodeIntegrator cv(sys, plan.solver);
   SchemeRecorder rec(plan, built, record, k, progress);
-  Vec full;
+  Vec full, ydot(sys.size());
   auto row = [&](double t, const Vec& y) {
     sys.FullState(t, y, full);
     const dynamics::NonlinearFree& free = sys.free();
     rec.Row(t, free.VibrationEnergy(full), free.Energy(full), free.AngularMomentum(full).norm());
-    rec.Drive(sys.Drive(t, y));
+    const Vec6 at_O = sys.Drive(t, y);
+    rec.Drive(at_O);
+    if (!rec.sampling()) return;
+    if (!plan.orbit) {  // the scheme's loads on the structure; on the body, the drive's at O
+      dynamics::ReferenceMotion m;
+      plan.reference.Motion(t, m);
+      rec.sample().f_external = act.Loads({m.dV + m.w.cross(m.V), m.w, m.dw});
+      rec.sample().f_external.segment<6>(built.spacecraft().body_dof()) = at_O;
+    }
+    // The rigid motion is the reference itself; the elastic accelerations from the right side.
+    const dynamics::RigidReference r = plan.orbit ? OrbitReference(plan, t) : FreeReference(plan, t);
+    model::MotionSample& s = rec.sample();
+    s.attitude = s.planned_attitude = r.attitude.toRotationMatrix();
+    s.origin = r.R;
+    s.velocity = r.V;
+    s.acceleration = r.dV + r.w.cross(r.V);
+    s.angular_velocity = r.w;
+    s.angular_acceleration = r.dw;
+    sys.Rhs(t, y, ydot);
+    const int n = sys.n();
+    auto fe = [&Xc](const Vec& v) { return Xc.size() ? Vec(Xc * v) : v; };
+    rec.SetElastic(fe(y.head(n)), fe(y.tail(n)), fe(ydot.tail(n)));
+    rec.Sample(t);
   };
   row(0, y0);
   const integrate::IntegrationResult res = cv.Integrate(0, y0, plan.output_times, [&](double t, const Vec& y) {

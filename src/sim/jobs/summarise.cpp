@@ -2,6 +2,7 @@
 #include "summarise.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -115,6 +116,56 @@ io::Json EigenJson(const Plan& plan, const EigenHistory& eigen) {
   return j;
 }
 
+// The extremes of one history over the record's times (NaN rows skipped): max |.|, least and
+// largest with their times, the end value, and the peak-to-peak from the maneuver's end.
+void ExtremesJson(const std::vector<double>& t, const std::vector<double>& v, double after, bool sensor,
+                  io::Json& j) {
+  double lo = 0, hi = 0, t_lo = 0, t_hi = 0, lo_after = 0, hi_after = 0, fin = 0;
+  bool any = false, any_after = false;
+  for (std::size_t i = 0; i < v.size() && i < t.size(); ++i) {
+    if (std::isnan(v[i])) continue;
+    if (!any || v[i] < lo) lo = v[i], t_lo = t[i];
+    if (!any || v[i] > hi) hi = v[i], t_hi = t[i];
+    if (t[i] >= after) {
+      lo_after = any_after ? std::min(lo_after, v[i]) : v[i];
+      hi_after = any_after ? std::max(hi_after, v[i]) : v[i];
+      any_after = true;
+    }
+    fin = v[i];
+    any = true;
+  }
+  if (sensor) {
+    j["max_abs"] = std::max(std::abs(lo), std::abs(hi));
+    j["min"] = lo;
+    j["min_time"] = t_lo;
+    j["max"] = hi;
+    j["max_time"] = t_hi;
+    j["final"] = fin;
+    j["peak_to_peak_after_maneuver"] = hi_after - lo_after;
+  } else {  // a non-negative error: its peak, over the run and after the maneuver
+    j["peak"] = hi;
+    j["peak_time"] = t_hi;
+    j["peak_after_maneuver"] = hi_after;
+    j["final"] = fin;
+  }
+}
+
+// Sensors, lines of sight and the attitude error per scheme (record.hpp, probes.hpp).
+void ProbesJson(const Plan& plan, const RunRecord& record, io::Json& j) {
+  for (std::size_t c = 0; c < record.probe_columns.size(); ++c) {
+    const ProbeColumn& col = record.probe_columns[c];
+    if (col.kind == ProbeColumn::Kind::kHistory) continue;
+    for (const SchemeRecord& R : record.schemes) {
+      if (R.probes.values.size() <= c) continue;
+      const bool sensor = col.kind == ProbeColumn::Kind::kSensor;
+      io::Json& at = sensor ? j["sensors"][col.group][R.name][col.key]
+                     : col.group == "attitude" ? j["attitude"]["error"][R.name]
+                                               : j["pointing"][col.group][R.name];
+      ExtremesJson(record.times, R.probes.values[c], plan.maneuver_end, sensor, at);
+    }
+  }
+}
+
 }  // namespace
 
 io::Json SummaryJson(const Plan& plan, const Built& built, const RunRecord& record, const Analyses& analyses,
@@ -141,6 +192,7 @@ io::Json SummaryJson(const Plan& plan, const Built& built, const RunRecord& reco
   }
   ValidityJson(plan, record, j["validity"]);
   TipJson(plan, built, record, j["tip"]);
+  ProbesJson(plan, record, j);
   if (plan.orbit) j["orbit"]["max_angle_from_lvlh_deg"] = (record.orbit ? record.orbit->max_lvlh_angle : 0.0) * kDeg;
   const std::size_t exported = 5 * (record.matrices.size() + analyses.matrices.size());
   if (exported) j["simulation"]["exported_matrices"] = static_cast<int>(exported);
@@ -317,6 +369,12 @@ Table HistoryTable(const Plan& plan, const RunRecord& record, const Analyses& an
     }
   }
   DriveColumns(plan, record, several, t);
+  for (std::size_t c = 0; c < record.probe_columns.size(); ++c)  // sensors, pointing, attitude
+    for (const SchemeRecord& R : record.schemes)
+      if (R.probes.values.size() > c)
+        t.Add(record.probe_columns[c].label + (several ? " " + R.name : std::string()), record.probe_columns[c].unit,
+              "%.10g")
+            .values = Padded(R.probes.values[c], record);
   if (plan.nonlinear) {
     t.Add("total energy", energy_unit, "%.12g").values = record.total_energy;
     if (plan.laboratory) t.Add("|w_B|", u.length, "%.12g").values = record.momentum;
@@ -354,6 +412,58 @@ std::string MatrixMarket(const Mat& A, const std::string& comment) {
       s += b;
     }
   return s;
+}
+
+// A name as part of a file name: letters, digits, '-' and '_' kept, anything else '_'.
+std::string FileSafe(std::string s) {
+  for (char& ch : s)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') ch = '_';
+  return s;
+}
+
+// The magnitude of columns c..c+2 of a scheme's probe histories, padded to the record's times.
+std::vector<double> Magnitude(const SchemeRecord& R, std::size_t c, const RunRecord& record) {
+  std::vector<double> m;
+  if (R.probes.values.size() < c + 3) return Padded(m, record);
+  for (std::size_t i = 0; i < R.probes.values[c].size(); ++i)
+    m.push_back(std::hypot(R.probes.values[c][i], R.probes.values[c + 1][i], R.probes.values[c + 2][i]));
+  return Padded(m, record);
+}
+
+// The plots of the probes: per sensor a figure (plot-sensor-<name>.png) with a panel per
+// measure and part, the translation's magnitude in the first frame asked for; the lines of
+// sight and the attitude error in plot-pointing.png. A curve per scheme.
+std::vector<PlotData::ProbeFigure> ProbeFigures(const RunRecord& record) {
+  std::vector<PlotData::ProbeFigure> figures;
+  PlotData::ProbeFigure pointing{"plot-pointing.png", "Pointing: line-of-sight and attitude errors", {}};
+  const std::vector<ProbeColumn>& cols = record.probe_columns;
+  for (std::size_t c = 0; c < cols.size(); ++c) {
+    const ProbeColumn& col = cols[c];
+    if (col.kind == ProbeColumn::Kind::kPeak) {
+      PlotData::ProbePanel p{col.label, col.label + " [" + col.unit + "]", {}};
+      for (const SchemeRecord& R : record.schemes)
+        if (R.probes.values.size() > c) p.series.emplace_back(R.name, Padded(R.probes.values[c], record));
+      pointing.panels.push_back(std::move(p));
+      continue;
+    }
+    // A sensor's translation: the x column of a (measure, part, frame) group of six.
+    if (col.kind != ProbeColumn::Kind::kSensor || col.key.size() < 2 || col.key.substr(col.key.size() - 2) != " x")
+      continue;
+    if (figures.empty() || figures.back().title != "Sensor " + col.group)
+      figures.push_back({"plot-sensor-" + FileSafe(col.group) + ".png", "Sensor " + col.group, {}});
+    const std::string what = col.key.substr(0, col.key.size() - 2);  // "<measure> <part> <frame>"
+    const std::string frame = what.substr(what.rfind(' ') + 1);
+    const std::string first_frame = figures.back().panels.empty()
+                                        ? frame
+                                        : figures.back().panels.front().title.substr(
+                                              figures.back().panels.front().title.rfind(' ') + 1);
+    if (frame != first_frame) continue;
+    PlotData::ProbePanel p{what, "magnitude [" + col.unit + "]", {}};
+    for (const SchemeRecord& R : record.schemes) p.series.emplace_back(R.name, Magnitude(R, c, record));
+    figures.back().panels.push_back(std::move(p));
+  }
+  if (!pointing.panels.empty()) figures.push_back(std::move(pointing));
+  return figures;
 }
 
 }  // namespace
@@ -400,6 +510,7 @@ PlotData PlotDataOf(const Plan& plan, const RunRecord& record, const Analyses& a
     pd.eigen_real_parts = record.eigen->real_parts;
     pd.eigen_frequencies_hz = record.eigen->frequencies_hz;
   }
+  pd.probe_figures = ProbeFigures(record);
   return pd;
 }
 

@@ -163,6 +163,29 @@ std::optional<r::Figure> EigenvalueFigure(const PlotData& d) {
   return f;
 }
 
+/// The sensor and pointing figures (PlotData::probe_figures): a panel per quantity, a curve
+/// per scheme; panels without a finite value are left out.
+std::optional<r::Figure> ProbeFigure(const PlotData& d, const PlotData::ProbeFigure& pf) {
+  r::Figure f;
+  f.title = pf.title;
+  for (const PlotData::ProbePanel& pp : pf.panels) {
+    r::PlotPanel p;
+    p.title = pp.title;
+    p.x_label = "t [s]";
+    p.y_label = pp.y_label;
+    for (const auto& [scheme, y] : pp.series) {
+      CheckLength(y, d.time.size(), "plots." + pf.file + "." + pp.title);
+      if (AnyFinite(y)) p.series.push_back({d.time, y, scheme, std::nullopt, 1.5, false});
+    }
+    p.legend = p.series.size() > 1;
+    if (!p.series.empty()) f.panels.push_back(std::move(p));
+  }
+  if (f.panels.empty()) return std::nullopt;
+  f.width = 900;
+  f.height = 300 * static_cast<int>(f.panels.size()) + 60;
+  return f;
+}
+
 }  // namespace
 
 std::vector<NamedFile> MakePlots(const PlotData& data) {
@@ -174,6 +197,7 @@ std::vector<NamedFile> MakePlots(const PlotData& data) {
   add("plot-energy.png", EnergyFigure(data));
   add("plot-modal-forces.png", ModalForcesFigure(data));
   add("plot-eigenvalues.png", EigenvalueFigure(data));
+  for (const PlotData::ProbeFigure& pf : data.probe_figures) add(pf.file.c_str(), ProbeFigure(data, pf));
   return files;
 }
 

@@ -8,7 +8,8 @@
 
 namespace scole::sim::detail {
 
-/// plot-maneuver.png, plot-energy.png, plot-modal-forces.png, plot-eigenvalues.png: each one
+/// plot-maneuver.png, plot-energy.png, plot-modal-forces.png, plot-eigenvalues.png, then the
+/// sensor and pointing figures (PlotData::probe_figures): each one
 /// whose data are present, in that order. Throws InputError for histories whose length is not
 /// the number of their times (the key names the PlotData member).
 std::vector<NamedFile> MakePlots(const PlotData& data);

@@ -4,11 +4,13 @@
 // other sections; its printer writes the same struct with the write archive, so that
 // --print-config reads back to the same Scenario.
 #include <Eigen/LU>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <memory>
 
+#include "scole/core/format.hpp"
 #include "scole/io/config_node.hpp"
 #include "scole/io/model_file.hpp"
 #include "scole/io/yaml_archive.hpp"
@@ -63,6 +65,43 @@ void SimulationConfig::Validate() const {
   range("eigen_count", eigen_count, 1, 500, "1 to 500");
 }
 
+bool SensorConfig::Measures(const std::string& what) const {
+  return std::find(measure.begin(), measure.end(), what) != measure.end();
+}
+
+bool SensorConfig::In(const std::string& frame_name) const {
+  return std::find(frame.begin(), frame.end(), frame_name) != frame.end();
+}
+
+namespace {
+
+// Each word of `words` one of `allowed`, used once, at least one.
+template <std::size_t N>
+void CheckWords(const char* key, const std::vector<std::string>& words, const char* const (&allowed)[N]) {
+  std::string all;
+  for (const char* a : allowed) all += (all.empty() ? "" : ", ") + std::string(a);
+  if (words.empty()) throw InputError({}, key, "an empty list", "[]", "a list of " + all);
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    if (std::find(std::begin(allowed), std::end(allowed), words[i]) == std::end(allowed))
+      throw InputError({}, key, "not an allowed value", words[i], all);
+    if (std::find(words.begin(), words.begin() + i, words[i]) != words.begin() + i)
+      throw InputError({}, key, "listed twice", words[i], "each of " + all + " once");
+  }
+}
+
+}  // namespace
+
+void SensorConfig::Validate() const {
+  if (point.has_value() == member.has_value())
+    throw InputError({}, "", "a sensor sits at a point or at a station of a member", "",
+                     "point: NAME, or member: NAME with at: FRACTION");
+  if (member && !at) throw InputError({}, "at", "a station along a member needs its fraction", "", "at: 0 to 1");
+  if (at && !(*at >= 0 && *at <= 1))
+    throw InputError({}, "at", "outside the member", Fmt("%.6g", *at), "a fraction of its length, 0 to 1");
+  CheckWords("measure", measure, kMeasures);
+  CheckWords("frame", frame, kFrames);
+}
+
 namespace {
 
 bool InLaboratory(const Scenario& s) { return s.environment.type == EnvironmentType::kLaboratory; }
@@ -89,13 +128,20 @@ struct ModesKeys {
   void Validate() const { config.Validate(); }
 };
 
-/// The `output` section's keys, which depend on what the run can draw.
+/// The `output` section's keys, which depend on what the run can draw; the sensors and lines
+/// of sight of a simulation run.
 struct OutputKeys {
   PicturesConfig& config;
   PicturesConfig::Use use;
+  std::vector<SensorConfig>& sensors;
+  std::vector<PointingConfig>& pointing;
   template <typename Archive>
   void Serialize(Archive& a) {
     config.Serialize(a, use);
+    const Misplaced modal{true, "sensors and lines of sight are sampled along a simulation run",
+                          "remove the key, or add a simulation section"};
+    a.Visit(Key("sensors", &sensors, {.form = Form::kFlowMap, .omit_zero = true}), use.plots, modal);
+    a.Visit(Key("pointing", &pointing, {.form = Form::kFlowMap, .omit_zero = true}), use.plots, modal);
   }
   void Validate() const { config.Validate(); }
 };
@@ -438,11 +484,63 @@ void ReadActuation(const ConfigNode& r, Scenario& s, BuildCache*) {
   if (s.maneuver.type == ManeuverConfig::Type::kNone) r.Fail("actuation schemes need a maneuver");
 }
 
+// A point a sensor or a line of sight sits at: on the structure (a member's end or a lumped
+// mass there: a mesh node) or attached to the reference body (moving rigidly with it).
+void CheckProbePoint(const ConfigNode& n, const std::string& name, const model::ModelSpec& m) {
+  if (!m.FindPoint(name)) n.Fail("unknown point", name, "a name under the model's 'points'");
+  const auto suspension = [&m](const std::string& member) {
+    if (!m.suspension) return false;
+    for (const std::string& s : m.suspension->members)
+      if (s == member) return true;
+    return false;
+  };
+  for (const model::MemberSpec& mem : m.members)
+    if (!suspension(mem.name) && (mem.from == name || mem.to == name)) return;
+  for (const model::LumpedMassSpec& l : m.lumped_masses)
+    if ((l.body.empty() || l.body == m.reference_body) && l.point == name) return;
+  if (m.suspension && m.suspension->joint.point == name) return;  // the joint B, on the reference body
+  if (const model::RigidBodySpec* b = m.FindBody(m.reference_body))
+    for (const std::string& a : b->attached)
+      if (a == name) return;
+  n.Fail("the point is neither on the structure nor attached to the reference body", name,
+         "an end of a member (not the suspension's), a lumped mass's point, the joint, or a point the reference "
+         "body's 'attached' lists");
+}
+
+// Sensors and lines of sight against the model: points, members, names used once.
+void CheckProbes(const ConfigNode& r, const Scenario& s) {
+  std::vector<std::string> names;
+  auto unique = [&names](const ConfigNode& n, const std::string& name) {
+    for (const std::string& prev : names)
+      if (prev == name) n["name"].Fail("duplicate sensor or pointing name", name, "a name used once");
+    names.push_back(name);
+  };
+  for (std::size_t i = 0; i < s.sensors.size(); ++i) {
+    const ConfigNode n = r["sensors"].At(i);
+    const SensorConfig& c = s.sensors[i];
+    unique(n, c.name);
+    if (c.point) CheckProbePoint(n["point"], *c.point, s.model);
+    if (!c.member) continue;
+    bool found = false;
+    for (const model::MemberSpec& mem : s.model.members) found = found || mem.name == *c.member;
+    if (s.model.suspension)
+      for (const std::string& m : s.model.suspension->members)
+        if (m == *c.member) n["member"].Fail("the suspension's members carry no sensor", *c.member, "a member of the structure");
+    if (!found) n["member"].Fail("unknown member", *c.member, "a name under the model's 'members'");
+  }
+  for (std::size_t i = 0; i < s.pointing.size(); ++i) {
+    const ConfigNode n = r["pointing"].At(i);
+    unique(n, s.pointing[i].name);
+    CheckProbePoint(n["point"], s.pointing[i].point, s.model);
+  }
+}
+
 void ReadOutput(const ConfigNode& r, Scenario& s, BuildCache*) {
   PicturesConfig p;
-  OutputKeys keys{p, PicturesUse(s)};
+  OutputKeys keys{p, PicturesUse(s), s.sensors, s.pointing};
   YamlReadArchive::Read(r, keys);
   s.pictures = p;
+  CheckProbes(r, s);
 }
 
 // --- the sections: print -------------------------------------------------------------------
@@ -494,7 +592,9 @@ void PrintActuation(const Scenario& s, YamlWriteArchive& a) {
 void PrintOutput(const Scenario& s, YamlWriteArchive& a) {
   if (!s.pictures) return;
   PicturesConfig p = *s.pictures;
-  OutputKeys keys{p, PicturesUse(s)};
+  std::vector<SensorConfig> sensors = s.sensors;
+  std::vector<PointingConfig> pointing = s.pointing;
+  OutputKeys keys{p, PicturesUse(s), sensors, pointing};
   a.Visit(Key("output", &keys));
 }
 
