@@ -6,7 +6,8 @@ usage: check_actuation.py SCOLE_SIM CONFIG_DIR WORK_DIR
 - 30-degree roll (scole-roll30-actuators.yaml): final vibration energy
   distributed < ten actuators < shuttle only, and the peak energies in the same order; Eq. 60
   (distributed) below the former law (--set ...type=distributed_tangential), final and peak
-  (its axial density balances the part of the centrifugal load that has a moment about B).
+  (its axial density balances the part of the centrifugal load that has a moment about B); the
+  boresight's error after the maneuver (summary.json pointing) in the same order.
 - The same roll with the nonlinear equations (20 clamped modes as admissible functions, the
   schemes' forces applied open loop along the planned reference): the final energy of each
   scheme equals the quasi-modal one to max(theta^2, 1e-4) relative, theta the largest elastic
@@ -40,6 +41,13 @@ def main(argv):
               % (kind, e["shuttle"], e["ten_actuators"], e["distributed"]))
         if not e["distributed"] < e["ten_actuators"] < e["shuttle"]:
             problems.append("30-deg roll: %s energies not ordered distributed < ten_actuators < shuttle: %r" % (kind, e))
+    # The boresight (the antenna's normal at its centre H) after the maneuver, ordered as the
+    # energies: what the schemes leave shows in the pointing too (docs/results.md, pointing).
+    b = {k: v["peak_after_maneuver"] for k, v in roll["pointing"]["boresight"].items()}
+    print("30-deg roll, boresight error after the maneuver [rad]: shuttle %.4g, ten actuators %.4g, distributed %.4g"
+          % (b["shuttle"], b["ten_actuators"], b["distributed"]))
+    if not 0 < b["distributed"] < b["ten_actuators"] < b["shuttle"]:
+        problems.append("30-deg roll: boresight errors after the maneuver not ordered: %r" % b)
     # The former law in place of Eq. 60 (no pictures): it leaves more.
     old = run(sim, os.path.join(configs, "scole-roll30-actuators.yaml"), os.path.join(work, "roll30-tangential"),
               ["--set", "actuation.schemes[2].type=distributed_tangential", "--set", "output={plots: false}"])

@@ -530,6 +530,8 @@ void CheckProbes(const ConfigNode& r, const Scenario& s) {
   }
   for (std::size_t i = 0; i < s.pointing.size(); ++i) {
     const ConfigNode n = r["pointing"].At(i);
+    if (s.pointing[i].name == "attitude")  // its columns would be the attitude's own
+      n["name"].Fail("the attitude's columns have this name", "attitude", "another name");
     unique(n, s.pointing[i].name);
     CheckProbePoint(n["point"], s.pointing[i].point, s.model);
   }
