@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 #include <optional>
 
 #include "text.hpp"
@@ -112,17 +111,11 @@ void MultModel(const Vec3& ex, const Vec3& ey, const Vec3& ez, const Vec3& origi
 
 }  // namespace
 
-namespace {
-/// One GL context draws at a time in the process: Mesa's OSMesa front end is not documented
-/// as thread-safe across contexts, so every call into GL (context creation, drawing, read
-/// back, destruction) holds this lock. Everything else of a picture (the scene, the labels,
-/// PNG encoding) and the runs themselves go on in parallel (docs/rendering.md, "OSMesa notes").
-std::mutex& GlMutex() {
-  static std::mutex m;
-  return m;
-}
-}  // namespace
-
+// Threads: each Renderer owns its context and buffer, made current in the calling thread (Mesa
+// keeps the current context per thread), so Renderers in different threads draw at the same
+// time; the sweep's cases with pictures do (tests/render/renderer_test.cpp, "Threads": the
+// same bytes drawn in two threads at once as alone). PLplot, with its global state, takes
+// turns instead (plot.cpp).
 struct Renderer::Impl {
   OSMesaContext context = nullptr;
   std::vector<std::uint8_t> buffer;  // supersampled RGBA, bottom row first
@@ -131,7 +124,6 @@ struct Renderer::Impl {
   std::optional<TextRasterizer> text;
 
   ~Impl() {
-    const std::lock_guard<std::mutex> lock(GlMutex());
     if (context) OSMesaDestroyContext(context);
   }
   void MakeCurrent(int w, int h);
@@ -301,13 +293,9 @@ Image Renderer::Render(const Scene& scene) {
   scene.Validate();
   const int k = scene.image.supersampling;
   if (!scene.labels.empty() && !impl_->text) impl_->text.emplace(FindFont());
-  Image image;
-  {
-    const std::lock_guard<std::mutex> lock(GlMutex());
-    impl_->MakeCurrent(scene.image.width * k, scene.image.height * k);
-    impl_->Draw(scene, k);
-    image = impl_->Downsample(scene.image.width, scene.image.height, k);
-  }
+  impl_->MakeCurrent(scene.image.width * k, scene.image.height * k);
+  impl_->Draw(scene, k);
+  Image image = impl_->Downsample(scene.image.width, scene.image.height, k);
   for (const Label& label : scene.labels) impl_->text->Draw(image, label);
   return image;
 }

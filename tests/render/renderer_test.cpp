@@ -2,7 +2,9 @@
 // depth, labels, deterministic PNG bytes, the rigid and deformed drawings.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <thread>
 #include <cstdlib>
 
 #include "render_test_util.hpp"
@@ -132,6 +134,31 @@ TEST(render_Renderer, SameSceneGivesTheSamePngBytes) {
   EXPECT_EQ(a, c);
   const Image back = DecodePng(a);  // the PNG holds the pixels
   EXPECT_EQ(back.rgba, renderer.Render(s).rgba);
+}
+
+// Threads: Renderers in two threads draw at the same time (a sweep's cases with pictures do,
+// issue 14), each in its own context, and give the bytes one Renderer gives alone. Two scenes
+// of different sizes, each drawn 20 times per thread while the other thread draws the other
+// one: a context shared or a buffer crossed between threads would show as a wrong pixel.
+TEST(render_Renderer, ThreadsDrawAtOnceAndGiveTheSameBytes) {
+  Scene small = FlatScene(120, 90, 3), large = FlatScene(200, 150, 2);
+  small.tubes.push_back({{-1, -0.5, 0}, {1, 0.6, 0.3}, 0.08, {0.2f, 0.5f, 0.8f, 1}});
+  small.labels.push_back({"t = 1.25 s", 4, 4, 14, Label::Align::kLeft, {}});
+  large.solids.push_back({Solid::Shape::kSphere, {0.3, 0.2, 0}, 0.4, kRedColor});
+  large.polylines.push_back({{{-1, 0.8, 0}, {1, -0.8, 0}}, {0, 0, 0, 1}, 2, true, 6});
+  const std::string alone_small = EncodePng(Render(small)), alone_large = EncodePng(Render(large));
+  std::array<int, 2> wrong{0, 0};
+  auto draw = [&](int t) {
+    Renderer renderer;
+    const Scene& s = t == 0 ? small : large;
+    const std::string& want = t == 0 ? alone_small : alone_large;
+    for (int k = 0; k < 20; ++k) wrong[t] += EncodePng(renderer.Render(s)) != want;
+  };
+  std::thread a(draw, 0), b(draw, 1);
+  a.join();
+  b.join();
+  EXPECT_EQ(wrong[0], 0);
+  EXPECT_EQ(wrong[1], 0);
 }
 
 TEST(render_Renderer, RigidAndDeformedCoincideAtZeroAmplification) {
