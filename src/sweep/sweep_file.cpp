@@ -151,7 +151,7 @@ SweepSpec LoadSweep(const std::string& path) {
   const ConfigNode base = root["base"];
   s.base = io::ResolvePath(path, base.AsString());
   try {
-    s.pictures = ConfigNode::Load(s.base).Has("output");
+    static_cast<void>(ConfigNode::Load(s.base));  // readable, or the sweep file's line says why
   } catch (const InputError& e) {
     base.Fail(std::string("cannot read the base scenario: ") + e.what(), base.AsString(),
               "a scenario file, relative to the sweep file");
@@ -193,8 +193,6 @@ SweepSpec LoadSweep(const std::string& path) {
     r.ExpectSequence();
     for (std::size_t i = 0; i < r.size(); ++i) s.report.push_back(KeyPath(r.At(i)));
   }
-  for (const auto& c : s.cases)
-    for (const auto& o : c.overrides) s.pictures = s.pictures || io::IsAtOrBelow(o.key, "output");
   return s;
 }
 

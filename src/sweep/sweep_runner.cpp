@@ -3,9 +3,9 @@
 // Cases run in-process, one scenario at a time per thread: the jobs share nothing mutable
 // (what they build from the model is immutable and comes from one build cache for the
 // process, sim/build_cache.hpp; each has its own workspaces, CVODE context and outputs), so
-// threads are safe and a case costs only its job. Pictures too: the render module holds its
-// own locks around the calls into PLplot and OSMesa (their state is global), so cases with
-// pictures integrate in parallel and only their drawing takes turns (docs/config.md, "Sweeps").
+// threads are safe and a case costs only its job. Pictures too: each OSMesa Renderer has its
+// own context, and the render module serialises PLplot (its state is global), so cases with
+// pictures run in parallel and only their PLplot figures take turns (docs/config.md, "Sweeps").
 #include "scole/sweep/sweep_runner.hpp"
 
 

@@ -25,7 +25,6 @@ struct SweepSpec {
   /// Applied to the base in every case before the case's own values (`sweep --set`).
   std::vector<io::ConfigOverride> base_overrides;
   std::vector<std::string> report;          ///< summary.json key paths (energy.final, ...)
-  bool pictures = false;                    ///< the base or a case has an `output` section
 };
 
 /// Every override of case `c`: the sweep-wide ones (`--set`), then the case's own.
