@@ -28,14 +28,15 @@ constexpr const char* kUsage = R"(usage: scole-sim CONFIG.yaml [-o DIR] [--hdf5]
        scole-sim --help | --version
 
 Runs the scenario in CONFIG.yaml (docs/config.md): without a 'simulation' section, the mass
-properties, static equilibrium under gravity (laboratory) and natural modes beside the paper's
-values; with one, the maneuver and the equations of motion integrated with CVODE.
+properties, static equilibrium under gravity (laboratory) and natural modes (beside the
+paper's values with a reference file); with one, the maneuver and the equations of motion integrated with CVODE.
 
   -o DIR          write DIR/summary.json and DIR/modes.csv or DIR/history.csv (whole, or not
                   at all); a failed run writes DIR/error.json instead
   --hdf5          also write DIR/results.h5: the CSV tables and summary.json in one file
   --set K=V       override one value of CONFIG before it is read (repeatable), e.g.
-                  --set maneuver.max_moment=20 --set simulation.solver.method=bdf
+                  --set maneuver.max_moment=20 --set simulation.solver.method=bdf;
+                  the value null removes the key: --set output=null (no pictures)
   --print-config  print the resolved scenario (defaults filled in) as YAML and exit
   --quiet, -q     print nothing but errors and warnings (and no progress bar)
   --help, -h      this text
@@ -43,7 +44,9 @@ values; with one, the maneuver and the equations of motion integrated with CVODE
 
 sweep: runs every case of SWEEP.yaml (base scenario + parameters, docs/config.md) in
 DIR/case-NNNN/ (default DIR: out/<SWEEP's name>) and writes the table DIR/sweep.csv; failing
-cases are recorded, the sweep goes on. Under 'mpiexec -n N' the cases are spread over the ranks.
+cases are recorded, the sweep goes on; a case run again replaces its finished results only
+when it succeeds. Under 'mpiexec -n N' the cases are spread over the ranks (as root:
+'mpiexec --allow-run-as-root -n N', docs/cluster.md).
   -j N            cases at a time on this machine (threads; default 1)
   --resume        skip cases whose summary.json exists and whose config.yaml is unchanged
   --set K=V       override a value of the base scenario in every case (before the case's own)
