@@ -212,6 +212,15 @@ std::string Tally(const std::vector<scole::sweep::CaseResult>& results) {
   return s;
 }
 
+/// The cases' warnings (sweep.csv `warnings`) and the report keys no case has, on stderr.
+void PrintSweepWarnings(const scole::sweep::SweepSpec& spec, const std::vector<scole::sweep::CaseResult>& all) {
+  for (const auto& r : all)
+    if (!r.warnings.empty())
+      std::cerr << "scole-sim: warning: " << scole::sweep::CaseDirName(r.id) << ": " << r.warnings << "\n";
+  for (const auto& k : scole::sweep::MissingReportKeys(spec, all))
+    std::cerr << "scole-sim: warning: report key '" << k << "' is in no case's summary.json (docs/results.md)\n";
+}
+
 int RunSweep(const std::vector<std::string>& args, int* argc, char*** argv) {
   Args a;
   if (const auto rc = ParseArgs(args, true, a)) return *rc;
@@ -280,11 +289,7 @@ int RunSweep(const std::vector<std::string>& args, int* argc, char*** argv) {
     std::cerr << "scole-sim: error: " << e.what() << "\n";
     return 1;
   }
-  for (const auto& r : all)
-    if (!r.warnings.empty())
-      std::cerr << "scole-sim: warning: " << scole::sweep::CaseDirName(r.id) << ": " << r.warnings << "\n";
-  for (const auto& k : scole::sweep::MissingReportKeys(spec, all))
-    std::cerr << "scole-sim: warning: report key '" << k << "' is in no case's summary.json (docs/results.md)\n";
+  PrintSweepWarnings(spec, all);
   if (!a.quiet)
     std::cout << "sweep: " << spec.cases.size() << " cases: " << Tally(all) << "; table " << a.out_dir
               << "/sweep.csv\n";
