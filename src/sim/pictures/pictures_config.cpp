@@ -1,5 +1,6 @@
 // The checks of the `output` section's options (PicturesConfig, pictures.hpp): thrown with
 // keys relative to the subsection; the config reader places them in the file.
+#include <cstdio>
 #include <string>
 
 #include "scole/core/error.hpp"
@@ -35,6 +36,17 @@ void CheckLook(const Vec3& view, const Vec3& up) {
 
 void PicturesConfig::Timelapse::Validate() const {
   CheckInstants(times);
+  // The pictures are named by the instant to 3 decimals (timelapse-<scheme>-t<time>.png):
+  // two instants that print alike would overwrite each other; an input error before the run.
+  for (std::size_t i = 0; i < times.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j) {
+      char a[40], b[40];
+      std::snprintf(a, sizeof a, "%.3f", times[i]);
+      std::snprintf(b, sizeof b, "%.3f", times[j]);
+      if (std::string(a) == b)
+        throw InputError({}, "times", "two instants give the same picture name", std::string("t") + a,
+                         "times differing in the first 3 decimals");
+    }
   CheckLook(view, up);
   CheckSize("width", width);
   CheckSize("height", height);
