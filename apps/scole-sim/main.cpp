@@ -28,14 +28,15 @@ constexpr const char* kUsage = R"(usage: scole-sim CONFIG.yaml [-o DIR] [--hdf5]
        scole-sim --help | --version
 
 Runs the scenario in CONFIG.yaml (docs/config.md): without a 'simulation' section, the mass
-properties, static equilibrium under gravity (laboratory) and natural modes beside the paper's
-values; with one, the maneuver and the equations of motion integrated with CVODE.
+properties, static equilibrium under gravity (laboratory) and natural modes (beside the
+paper's values with a reference file); with one, the maneuver and the equations of motion integrated with CVODE.
 
   -o DIR          write DIR/summary.json and DIR/modes.csv or DIR/history.csv (whole, or not
                   at all); a failed run writes DIR/error.json instead
   --hdf5          also write DIR/results.h5: the CSV tables and summary.json in one file
   --set K=V       override one value of CONFIG before it is read (repeatable), e.g.
-                  --set maneuver.max_moment=20 --set simulation.solver.method=bdf
+                  --set maneuver.max_moment=20 --set simulation.solver.method=bdf;
+                  the value null removes the key: --set output=null (no pictures)
   --print-config  print the resolved scenario (defaults filled in) as YAML and exit
   --quiet, -q     print nothing but errors and warnings (and no progress bar)
   --help, -h      this text
@@ -43,7 +44,9 @@ values; with one, the maneuver and the equations of motion integrated with CVODE
 
 sweep: runs every case of SWEEP.yaml (base scenario + parameters, docs/config.md) in
 DIR/case-NNNN/ (default DIR: out/<SWEEP's name>) and writes the table DIR/sweep.csv; failing
-cases are recorded, the sweep goes on. Under 'mpiexec -n N' the cases are spread over the ranks.
+cases are recorded, the sweep goes on; a case run again replaces its finished results only
+when it succeeds. Under 'mpiexec -n N' the cases are spread over the ranks (as root:
+'mpiexec --allow-run-as-root -n N', docs/cluster.md).
   -j N            cases at a time on this machine (threads; default 1)
   --resume        skip cases whose summary.json exists and whose config.yaml is unchanged
   --set K=V       override a value of the base scenario in every case (before the case's own)
@@ -209,6 +212,15 @@ std::string Tally(const std::vector<scole::sweep::CaseResult>& results) {
   return s;
 }
 
+/// The cases' warnings (sweep.csv `warnings`) and the report keys no case has, on stderr.
+void PrintSweepWarnings(const scole::sweep::SweepSpec& spec, const std::vector<scole::sweep::CaseResult>& all) {
+  for (const auto& r : all)
+    if (!r.warnings.empty())
+      std::cerr << "scole-sim: warning: " << scole::sweep::CaseDirName(r.id) << ": " << r.warnings << "\n";
+  for (const auto& k : scole::sweep::MissingReportKeys(spec, all))
+    std::cerr << "scole-sim: warning: report key '" << k << "' is in no case's summary.json (docs/results.md)\n";
+}
+
 int RunSweep(const std::vector<std::string>& args, int* argc, char*** argv) {
   Args a;
   if (const auto rc = ParseArgs(args, true, a)) return *rc;
@@ -277,11 +289,7 @@ int RunSweep(const std::vector<std::string>& args, int* argc, char*** argv) {
     std::cerr << "scole-sim: error: " << e.what() << "\n";
     return 1;
   }
-  for (const auto& r : all)
-    if (!r.warnings.empty())
-      std::cerr << "scole-sim: warning: " << scole::sweep::CaseDirName(r.id) << ": " << r.warnings << "\n";
-  for (const auto& k : scole::sweep::MissingReportKeys(spec, all))
-    std::cerr << "scole-sim: warning: report key '" << k << "' is in no case's summary.json (docs/results.md)\n";
+  PrintSweepWarnings(spec, all);
   if (!a.quiet)
     std::cout << "sweep: " << spec.cases.size() << " cases: " << Tally(all) << "; table " << a.out_dir
               << "/sweep.csv\n";
