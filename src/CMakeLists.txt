@@ -45,7 +45,7 @@ scole_module(io SOURCES io/yaml_reader.cpp io/config_node.cpp io/yaml_archive.cp
 scole_module(sim SOURCES sim/scenario/scenario_file.cpp sim/run_case.cpp sim/build_cache.cpp
                          sim/jobs/plan.cpp sim/jobs/record.cpp sim/jobs/linearised.cpp
                          sim/jobs/run_nonlinear.cpp sim/jobs/run_linear.cpp sim/jobs/analyses.cpp
-                         sim/jobs/summarise.cpp sim/jobs/simulation_job.cpp sim/jobs/modal_job.cpp
+                         sim/jobs/summarise.cpp sim/jobs/residual.cpp sim/jobs/simulation_job.cpp sim/jobs/modal_job.cpp
                          sim/pictures/pictures.cpp sim/pictures/pictures_config.cpp sim/pictures/picture_plots.cpp
              DEPS scole::io scole::dynamics scole::maneuver
              PRIVATE_DEPS scole::render)

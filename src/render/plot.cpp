@@ -143,7 +143,7 @@ void DrawPanel(plstream& pls, const PlotPanel& linear, double left, double right
                          (c == C::kTopRight || c == C::kBottomRight ? PL_POSITION_RIGHT : PL_POSITION_LEFT);
   pls.legend(&legend_width, &legend_height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
              position, 0.01, 0.02, 0.06, 0, kBlack, 1,
-             0, 0, static_cast<PLINT>(texts.size()), opts.data(), 0.8, 0.75, 1.8, 0,
+             0, std::max(panel.legend_columns, 1), static_cast<PLINT>(texts.size()), opts.data(), 0.8, 0.75, 1.8, 0,
              text_colors.data(), text_ptrs.data(), nullptr, nullptr, nullptr, nullptr,
              line_colors.data(), line_styles.data(), line_widths.data(), nullptr, nullptr, nullptr,
              nullptr);

@@ -1,5 +1,6 @@
 # Runs scole-sim on a valid scenario with -o and checks the results files:
-#   exit code 0; a report on stdout; DIR/summary.json and DIR/modes.csv and nothing else (no
+#   exit code 0; a report on stdout; DIR/summary.json, modes.csv, mode-shapes.csv and
+#   effective-mass.csv (a modal run) and nothing else (no
 #   temporary files) but, with an output: section, the mode pictures (modes.png, mode-*.png,
 #   PNG files); with Python, summary.json parses and has the documented keys (check_summary.py).
 # Usage: cmake -DSIM=<scole-sim> -DCONFIG=<scenario.yaml> -DWORK=<scratch dir>
@@ -39,7 +40,7 @@ if(KIND STREQUAL "simulation")
   set(CHECKER "${CHECKER_SIMULATION}")
 else()
   set(report_regex "Natural frequencies")
-  set(expected_files "modes.csv;summary.json")
+  set(expected_files "effective-mass.csv;mode-shapes.csv;modes.csv;summary.json")
   set(table modes.csv)
   file(READ "${CONFIG}" config_text)
 endif()

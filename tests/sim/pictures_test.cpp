@@ -684,7 +684,7 @@ TEST(sim_ModePictures, CompositeIsAGridOfFourPerRow) {
   // 10 modes computed, 6 rigid: modes 7 to 10 drawn, one full row; then the mast again with 5
   // flexible modes (7 to 10 and 7 repeated as an 11th), a second row with 3 white cells.
   const Image four = Picture(files, "modes.png");
-  EXPECT_EQ(four.width, 4 * 240);
+  EXPECT_EQ(four.width, 4 * 2 * 240);  // each mode in two views side by side
   EXPECT_EQ(four.height, 320);
   std::vector<Vec> shapes = m.shapes;
   std::vector<double> hz = m.hz;
@@ -692,20 +692,20 @@ TEST(sim_ModePictures, CompositeIsAGridOfFourPerRow) {
   hz.push_back(m.hz[6]);
   const auto more = MakeModePictures(SmallModes(12), MastCraft(), shapes, hz);
   const Image grid = Picture(more, "modes.png");
-  ASSERT_EQ(grid.width, 4 * 240);
+  ASSERT_EQ(grid.width, 4 * 2 * 240);
   ASSERT_EQ(grid.height, 2 * 320);
   int k = 0;
   for (const char* name : {"mode-7.png", "mode-8.png", "mode-9.png", "mode-10.png", "mode-11.png"}) {
     const Image one = Picture(more, name);
     bool same = true;
     for (int y = 0; y < one.height; ++y)
-      for (int x = 0; x < one.width; ++x) same = same && one.pixel(x, y) == grid.pixel(240 * (k % 4) + x, 320 * (k / 4) + y);
+      for (int x = 0; x < one.width; ++x) same = same && one.pixel(x, y) == grid.pixel(480 * (k % 4) + x, 320 * (k / 4) + y);
     EXPECT_TRUE(same) << name;
     ++k;
   }
   bool white = true;  // the empty cells of the second row
   for (int y = 320; y < 640; ++y)
-    for (int x = 240; x < 960; ++x) white = white && grid.pixel(x, y) == (render::test::Rgba{255, 255, 255, 255});
+    for (int x = 480; x < 1920; ++x) white = white && grid.pixel(x, y) == (render::test::Rgba{255, 255, 255, 255});
   EXPECT_TRUE(white);
 }
 
@@ -806,8 +806,9 @@ TEST_F(sim_ScoleModePictures, ModalJobDrawsTheTenFlexibleModes) {
   EXPECT_EQ(r.files.front().first, "mode-7.png");
   EXPECT_EQ(r.files[9].first, "mode-16.png");
   const Image all = Picture(r.files, "modes.png");
-  EXPECT_EQ(all.width, 4 * 480);
+  EXPECT_EQ(all.width, 4 * 2 * 480);  // each mode in two views side by side
   EXPECT_EQ(all.height, 3 * 640);
+  EXPECT_EQ(Picture(r.files, "mode-16.png").width, 2 * 480);
   EXPECT_EQ(Picture(r.files, "mode-16-3d.png").width, 1024);
 }
 }  // namespace

@@ -30,6 +30,7 @@ struct PlotPanel {
   bool legend = true;           ///< draw a legend of the labelled series, inside the axes
   enum class Corner { kTopRight, kTopLeft, kBottomRight, kBottomLeft } legend_corner = Corner::kTopRight;
   bool log_y = false;           ///< logarithmic y axis (points with y <= 0 are left out)
+  int legend_columns = 1;       ///< the legend's entries in this many columns (>= 1)
 };
 
 /// A figure (the plot module's options): panels stacked from the top, the same width.

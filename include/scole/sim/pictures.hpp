@@ -212,7 +212,8 @@ Vec ScaleModeShape(const model::Spacecraft& spacecraft, const Vec& shape, double
 /// The mode-shape pictures (config.modes): for each of the first `count` flexible modes k
 /// (1-based index into `shapes`, as in modes.csv; modes below kRigidModeHz are skipped),
 /// mode-<k>.png: the undeformed structure dashed grey and the shape, scaled by ScaleModeShape
-/// to amplification x DrawingSpan, solid, orthographic along modes.view, the mode number and
+/// to amplification x DrawingSpan, solid, orthographic in two views side by side (along
+/// modes.view, and along modes.up x modes.view: 2 x width wide), the mode number and
 /// frequency printed; modes.png: all of them in a grid of up to Modes::kColumns per row (one
 /// camera, one scale); with modes.frames, mode-<k>-3d.png drawn as a 3-D frame.
 /// `shapes[k]`: mode k's full-DOF nodal displacement (Spacecraft::T() times the hybrid shape),

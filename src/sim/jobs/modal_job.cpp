@@ -9,6 +9,7 @@
 
 #include "record.hpp"
 #include "scole/core/format.hpp"
+#include "scole/math/skew.hpp"
 #include "scole/model/modes.hpp"
 #include "scole/model/statics.hpp"
 #include "scole/sim/pictures.hpp"
@@ -198,6 +199,96 @@ void ModesJson(const model::Spacecraft& sc, const model::Modes& modes, const Pap
   }
 }
 
+// mode-shapes.csv: per mesh node its position and, per mode, the six components of u = T x
+// (body axes; translations per unit modal coordinate [length/mass^0.5], rotations [rad/mass^0.5]).
+Table ModeShapesTable(const Scenario& s, const model::Spacecraft& sc, const model::Modes& modes) {
+  Table t;
+  t.name = "mode-shapes";
+  const std::string& L = s.model.units.length;
+  const std::string per = "/" + s.model.units.mass + "^0.5";
+  Column& node = t.Add("node", "", "%.0f");
+  Column* pos[3] = {&t.Add("x", L, "%.10g"), &t.Add("y", L, "%.10g"), &t.Add("z", L, "%.10g")};
+  const int nn = sc.mesh().num_nodes();
+  for (int i = 0; i < nn; ++i) {
+    node.values.push_back(i);
+    for (int a = 0; a < 3; ++a) pos[a]->values.push_back(sc.mesh().nodes[i][a]);
+  }
+  const char* comp[6] = {"u_x", "u_y", "u_z", "theta_x", "theta_y", "theta_z"};
+  for (Eigen::Index k = 0; k < modes.shapes.cols(); ++k) {
+    const Vec u = sc.T() * modes.shapes.col(k);
+    for (int c = 0; c < 6; ++c) {
+      Column& col = t.Add("mode " + std::to_string(k + 1) + " " + comp[c], (c < 3 ? L : std::string("rad")) + per, "%.10g");
+      for (int i = 0; i < nn; ++i) col.values.push_back(u[6 * i + c]);
+    }
+  }
+  return t;
+}
+
+// The rigid directions of the modal effective mass (docs/theory.md, "Modal effective mass"):
+// the full-DOF rigid field about p, n_full x 6 [translation x y z | rotation x y z]; in the
+// laboratory the whole hanging structure (cable included, the fixed support excluded) moving
+// with its support, free the free structure about its centre of mass.
+Mat RigidDirections(const model::Spacecraft& sc, const Vec3& p) {
+  Mat E = Mat::Zero(sc.num_full(), 6);
+  auto put = [&](int dof, const Vec3& x) {
+    E.block<3, 3>(dof, 0).setIdentity();
+    E.block<3, 3>(dof, 3) = -math::Cross(x - p);
+    E.block<3, 3>(dof + 3, 3).setIdentity();
+  };
+  for (int i = 0; i < sc.mesh().num_nodes(); ++i)
+    if (sc.roles()[i] != model::NodeRole::kSupport) put(6 * i, sc.mesh().nodes[i]);
+  put(sc.body_dof(), Vec3::Zero());
+  return E;
+}
+
+// The reference point of the effective masses: the support (laboratory) or the centre of mass.
+Vec3 EffectiveMassPoint(const model::Spacecraft& sc) {
+  for (int i = 0; i < sc.mesh().num_nodes(); ++i)
+    if (sc.roles()[i] == model::NodeRole::kSupport) return sc.mesh().nodes[i];
+  return sc.Mass().center_of_mass;
+}
+
+// MEFFMASS: participation factors Gamma_kr = u_k^T M_full D_r (u_k = T phi_k, mass-normalised),
+// effective masses Gamma_kr^2, their total D_r^T M_full D_r; summary.json and effective-mass.csv.
+Table EffectiveMass(const Scenario& s, const model::Spacecraft& sc, const model::Modes& modes, io::Json& j) {
+  const Vec3 p = EffectiveMassPoint(sc);
+  const Mat D = RigidDirections(sc, p);
+  const Mat MD = sc.full_mass() * D;
+  const Mat U = sc.T() * modes.shapes;
+  const Mat gamma = U.transpose() * MD;                 // modes x 6
+  const Mat meff = gamma.cwiseAbs2();
+  const Vec total = (D.transpose() * MD).diagonal();   // mass x3, inertia about p x3
+  const Vec captured = meff.colwise().sum().transpose().cwiseQuotient(total);
+  io::Json& je = j["effective_mass"];
+  je["reference_point"] = p;
+  je["directions"] = std::vector<std::string>{"Tx", "Ty", "Tz", "Rx", "Ry", "Rz"};
+  je["total"] = total;
+  je["captured"] = captured;
+  je["participation"] = gamma;
+  je["effective_mass"] = meff;
+  Table t;
+  t.name = "effective-mass";
+  const std::string& L = s.model.units.length;
+  const std::string& Mu = s.model.units.mass;
+  t.Add("mode", "", "%.0f");
+  t.Add("frequency", "Hz").values = std::vector<double>(modes.frequencies_hz.data(),
+                                                          modes.frequencies_hz.data() + modes.frequencies_hz.size());
+  const char* dir[6] = {"Tx", "Ty", "Tz", "Rx", "Ry", "Rz"};
+  for (int r = 0; r < 6; ++r)
+    t.Add(std::string("Gamma ") + dir[r], r < 3 ? Mu + "^0.5" : Mu + "^0.5 " + L, "%.10g").values =
+        std::vector<double>(gamma.col(r).data(), gamma.col(r).data() + gamma.rows());
+  for (int r = 0; r < 6; ++r)
+    t.Add(std::string("meff ") + dir[r], r < 3 ? Mu : Mu + " " + L + "^2", "%.10g").values =
+        std::vector<double>(meff.col(r).data(), meff.col(r).data() + meff.rows());
+  for (int r = 0; r < 6; ++r) {
+    Column& c = t.Add(std::string("cumulative share ") + dir[r], "-", "%.8f");
+    double sum = 0;
+    for (Eigen::Index k = 0; k < meff.rows(); ++k) c.values.push_back((sum += meff(k, r)) / total[r]);
+  }
+  for (Eigen::Index k = 0; k < meff.rows(); ++k) t.columns[0].values.push_back(k + 1);
+  return t;
+}
+
 // The mode shapes as full-DOF nodal displacements u = T x (cable included), drawn.
 std::vector<NamedFile> ModePictures(const Scenario& s, const model::Spacecraft& sc, const model::Modes& modes) {
   std::vector<Vec> shapes;
@@ -234,6 +325,8 @@ ModalJobResult RunModalJob(const Scenario& s) {
   if (paper_f && paper_f->empty()) paper_f = nullptr;
   out.tables.push_back(ModesTable(sc, modes, paper_f, lab, rep));
   ModesJson(sc, modes, ref, paper_f, j);
+  out.tables.push_back(ModeShapesTable(s, sc, modes));
+  out.tables.push_back(EffectiveMass(s, sc, modes, j));
   if (!out.notes.empty()) j["notes"] = out.notes;
   if (s.pictures) out.files = ModePictures(s, sc, modes);
   out.report = rep.str();

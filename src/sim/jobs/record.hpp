@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "plan.hpp"
+#include "residual.hpp"
 #include "scole/sim/pictures.hpp"
 #include "scole/sim/simulation_job.hpp"
 
@@ -33,6 +34,7 @@ struct SchemeRecord {
   /// Prescribed drive: what it supplies at the record's times, [force | moment about P (orbit: O)], body frame.
   std::vector<Vec6> drive;
   SchemeMotion motion;          ///< for the pictures (when Plan::record_motion)
+  ResidualRecord residual;      ///< free-free flexible energy (free space; empty elsewhere)
 };
 
 /// The matrices of Eq. 50 (or its linearised orbit/laboratory counterpart) at one instant.

@@ -326,14 +326,20 @@ void IntegrateLinearScheme(const Plan& plan, const Built& built, const FreeOpera
   R.motion.scheme = plan.schemes[k].name;
   if (act.U().size())
     for (const auto& a : plan.schemes[k].actuators) R.peak_commands.emplace_back(a.name, 0.0);
+  // Residual vibration on the pre-maneuver modes (quasi-modal: the integrated ones).
+  ResidualMeter meter(ii, ops.full->M(), ops.modal_basis->X(), ops.modal_basis->Lambda(),
+                      ops.quasi ? "the integrated pre-maneuver modes" : "the lowest pre-maneuver modes");
+  R.residual = meter.NewRecord();
   auto on_output = [&](double t, const Vec& y) {
     Vec x_full;
     if (ops.quasi) {
       rec.Row(t, 0.5 * y.head(N).dot(ops.Kv * y.head(N)) + 0.5 * y.tail(N).dot(ops.Mv * y.tail(N)));
       x_full = ops.quasi->Expand(y.head(N));
+      meter.RowModal(y.head(N).tail(N - 6), y.tail(N - 6), R.residual);  // u: the modes' own coordinates
     } else {
       rec.Row(t, VibrationEnergy(ii, y.segment(6, ii.n), y.segment(N + 6, ii.n)));
       x_full = y.head(N);
+      meter.Row(y.segment(6, ii.n), y.tail(N), R.residual);
     }
     rec.Track(t, x_full.tail(ii.n));
     dynamics::ReferenceMotion r;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "runs.hpp"
 #include "scole/dynamics/linearize.hpp"
@@ -13,6 +14,10 @@
 
 namespace scole::sim::jobs {
 namespace {
+
+// The pre-maneuver modes the nonlinear free-space runs list in summary.json residual.modes:
+// the six rigid ones and 14 flexible, as the linear runs' default simulation.modes.
+constexpr int kResidualModes = 20;
 
 // A moment history tabulated on a grid and interpolated linearly (clamped at the ends).
 struct MomentTable {
@@ -190,7 +195,20 @@ void IntegrateFreeScheme(const Plan& plan, const Built& built, const dynamics::I
   integrate::CvodeIntegrator cv(sys, plan.solver);
   SchemeRecorder rec(plan, built, record, k, progress);
   rec.Row(0, sys.VibrationEnergy(y0), E0, H0.norm());
+  // Residual vibration (free space): the state in hybrid coordinates, v = [V | omega | q'].
+  std::optional<ResidualMeter> meter;
+  if (!plan.orbit) meter.emplace(MakeResidualMeter(built, kResidualModes, "the lowest pre-maneuver modes"));
+  if (meter) rec.scheme().residual = meter->NewRecord();
+  Vec v(6 + built.integrals().n);
+  auto residual = [&](const Vec& y) {
+    if (!meter) return;
+    const auto qr = y.segment(sys.q_at(), sys.n()), qrd = y.segment(sys.qd_at(), sys.n());
+    v << y.segment<3>(sys.V_at()), y.segment<3>(sys.w_at()), Xc.size() ? Vec(Xc * qrd) : Vec(qrd);
+    meter->Row(Xc.size() ? Vec(Xc * qr) : Vec(qr), v, rec.scheme().residual);
+  };
+  residual(y0);
   const integrate::IntegrationResult res = cv.Integrate(0, y0, plan.output_times, [&](double t, const Vec& y) {
+    residual(y);
     const double E = sys.Energy(y);
     const Vec3 H = sys.AngularMomentum(y);
     if (plan.orbit) record.orbit->max_lvlh_angle = std::max(record.orbit->max_lvlh_angle, AngleFromLvlh(sys, y));

@@ -51,7 +51,7 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
 
   SimulationJobResult out;
   out.summary = jobs::SummaryJson(plan, built, record, analyses, started);
-  out.notes = record.notes;
+  out.notes = jobs::RunNotes(plan, record);
   out.report = jobs::Report(plan, record, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   out.tables.push_back(jobs::HistoryTable(plan, record, analyses));
   if (record.eigen) out.tables.push_back(jobs::EigenTable(plan, *record.eigen));

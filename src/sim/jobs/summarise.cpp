@@ -15,6 +15,10 @@ namespace {
 // ~theta^2/6 = 0.2 %) or deflections of 5 % of the appendage's span.
 constexpr double kMaxRotation = 0.1, kMaxDeflectionShare = 0.05;
 constexpr double kDeg = 180 / std::numbers::pi;
+// A nonlinear run's free-free flexible energy is a linear measure, exact as the residual motion
+// goes to zero; it moves by ~1e-5 to 1e-4 after a slew that leaves millimetres on a 10-m beam
+// (tests/sim/residual_test.cpp). More than this and a note says the number is approximate.
+constexpr double kNonlinearResidualVariation = 1e-3;
 
 double Final(const std::vector<double>& v) { return v.empty() ? 0.0 : v.back(); }
 double Peak(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
@@ -115,6 +119,72 @@ io::Json EigenJson(const Plan& plan, const EigenHistory& eigen) {
   return j;
 }
 
+// Why a run has no residual vibration (empty: it has one).
+std::string NoResidualReason(const Plan& plan) {
+  if (plan.laboratory)
+    return "the laboratory's residual vibration (on the modes of the hanging structure) is not computed";
+  if (plan.orbit)
+    return "the orbit's residual vibration is not computed (gravity gradient and the orbital rate couple the rigid "
+           "and flexible motion: the free-free modes are not those of the orbiting structure)";
+  if (plan.prescribed)
+    return "prescribed drive: the body is held on the reference, so after the maneuver the structure is the "
+           "appendage clamped to a body at rest and energy.final is itself the residual vibration";
+  const maneuver::RotationProfile* p = plan.reference.profile.get();
+  if (p && !p->ends_at_rest()) return "the maneuver does not end at rest: no residual vibration";
+  if (p && plan.end_time < plan.maneuver_end)
+    return "the run ends (" + Fmt("%.6g", plan.end_time) + " s) before the maneuver does (" +
+           Fmt("%.6g", plan.maneuver_end) + " s): no residual vibration";
+  return "";
+}
+
+// When the residual is measured from: the maneuver's end (0: no maneuver) [s].
+double ResidualAfter(const Plan& plan) { return plan.reference.profile ? plan.maneuver_end : 0.0; }
+
+// (max - min) / max of a scheme's free-free flexible energy over the output times from `after`.
+double ResidualVariation(const Plan& plan, const RunRecord& record, const ResidualRecord& r) {
+  const double after = ResidualAfter(plan);
+  double lo = r.energy.back(), hi = r.energy.back();
+  for (std::size_t i = 0; i < r.energy.size() && i < record.times.size(); ++i)
+    if (record.times[i] >= after) lo = std::min(lo, r.energy[i]), hi = std::max(hi, r.energy[i]);
+  return hi > 0 ? (hi - lo) / hi : 0.0;
+}
+
+bool HasResidual(const Plan& plan, const RunRecord& record) {
+  return NoResidualReason(plan).empty() && !record.schemes.empty() && !record.schemes[0].residual.energy.empty();
+}
+
+// residual.*: the free-free flexible energy after the maneuver (record.hpp ResidualRecord).
+void ResidualJson(const Plan& plan, const RunRecord& record, io::Json& j) {
+  io::Json& jr = j["residual"];
+  if (!HasResidual(plan, record)) {
+    const std::string why = NoResidualReason(plan);
+    jr["not_reported"] = why.empty() ? std::string("not computed for these equations") : why;
+    return;
+  }
+  jr["after"] = ResidualAfter(plan);
+  jr["basis"] = record.schemes[0].residual.basis;
+  for (const SchemeRecord& R : record.schemes) {
+    const ResidualRecord& r = R.residual;
+    const double end = r.energy.back();
+    jr["energy"][R.name] = end;
+    jr["max_relative_variation"][R.name] = ResidualVariation(plan, record, r);
+    io::Json& modes = jr["modes"][R.name] = io::Json::Array();
+    double listed = 0;
+    for (Eigen::Index k = 0; k < r.eta.size(); ++k) {
+      const double w = 2 * std::numbers::pi * r.frequencies_hz[k];
+      const double e = 0.5 * (r.eta_dot[k] * r.eta_dot[k] + w * w * r.eta[k] * r.eta[k]);
+      listed += e;
+      io::Json m;
+      m["mode"] = static_cast<int>(k) + 7;  // after the six rigid ones
+      m["frequency_hz"] = r.frequencies_hz[k];
+      m["amplitude"] = w > 0 ? std::hypot(r.eta[k], r.eta_dot[k] / w) : std::abs(r.eta[k]);
+      m["energy_share"] = end > 0 ? e / end : 0.0;
+      modes.Push(m);
+    }
+    jr["listed_share"][R.name] = end > 0 ? listed / end : 0.0;
+  }
+}
+
 }  // namespace
 
 io::Json SummaryJson(const Plan& plan, const Built& built, const RunRecord& record, const Analyses& analyses,
@@ -145,8 +215,27 @@ io::Json SummaryJson(const Plan& plan, const Built& built, const RunRecord& reco
   const std::size_t exported = 5 * (record.matrices.size() + analyses.matrices.size());
   if (exported) j["simulation"]["exported_matrices"] = static_cast<int>(exported);
   if (record.eigen) j["eigen_history"] = EigenJson(plan, *record.eigen);
-  if (!record.notes.empty()) j["notes"] = record.notes;
+  ResidualJson(plan, record, j);
+  const std::vector<std::string> notes = RunNotes(plan, record);
+  if (!notes.empty()) j["notes"] = notes;
   return j;
+}
+
+std::vector<std::string> RunNotes(const Plan& plan, const RunRecord& record) {
+  std::vector<std::string> notes = record.notes;
+  if (!HasResidual(plan, record)) {  // why: residual.not_reported; a run cut short: a note too
+    if (plan.reference.profile && plan.end_time < plan.maneuver_end) notes.push_back("residual: " + NoResidualReason(plan));
+    return notes;
+  }
+  for (const SchemeRecord& R : record.schemes) {
+    const double variation = ResidualVariation(plan, record, R.residual);
+    if (plan.nonlinear && variation > kNonlinearResidualVariation)
+      notes.push_back("residual (" + R.name + "): the free-free flexible energy varies by " + Fmt("%.2g", variation) +
+                      (plan.reference.profile ? " after the maneuver" : " over the run") +
+                      ": the residual motion is not small (rates, deflections), and the "
+                      "linear measure of the nonlinear state is approximate");
+  }
+  return notes;
 }
 
 namespace {
@@ -229,7 +318,11 @@ std::string Report(const Plan& plan, const RunRecord& record, double wall_time) 
   const std::string energy_unit = s.model.units.force + " " + s.model.units.length;
   for (const SchemeRecord& R : record.schemes)
     rep += "vibration energy" + (record.schemes.size() > 1 ? " (" + R.name + ")" : std::string()) + ": final " +
-           Fmt("%.6g", Final(R.energy)) + ", peak " + Fmt("%.6g", Peak(R.energy)) + " [" + energy_unit + "]\n";
+           Fmt("%.6g", Final(R.energy)) + ", peak " + Fmt("%.6g", Peak(R.energy)) + " [" + energy_unit + "]" +
+           (!HasResidual(plan, record)
+                ? std::string()
+                : "; residual (free-free flexible modes) " + Fmt("%.6g", Final(R.residual.energy))) +
+           "\n";
   if (record.eigen)
     rep += "eigenvalues: " + std::to_string(record.eigen->times.size()) + " instants, " +
            std::to_string(plan.simulation().eigen_count) + " modes each (summary.json eigen_history, eigen-history.csv)\n";
@@ -301,6 +394,10 @@ Table HistoryTable(const Plan& plan, const RunRecord& record, const Analyses& an
   const bool several = plan.schemes.size() > 1 || !s.actuation.schemes.empty();
   for (const SchemeRecord& R : record.schemes)
     t.Add("vibration energy" + (several ? " " + R.name : std::string()), energy_unit).values = Padded(R.energy, record);
+  for (const SchemeRecord& R : record.schemes)
+    if (!R.residual.energy.empty())
+      t.Add("free-free flexible energy" + (several ? " " + R.name : std::string()), energy_unit).values =
+          Padded(R.residual.energy, record);
   if (!record.tangential.empty()) {
     // Root-sum-square over the mass-normalised flexible modes: force / sqrt(mass).
     const std::string mf = u.force + "/" + u.mass + "^0.5";

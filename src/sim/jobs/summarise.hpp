@@ -3,6 +3,7 @@
 // record and the analyses into summary.json, the tables, the report and the matrix files.
 #include <chrono>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "analyses.hpp"
@@ -22,6 +23,9 @@ struct Analyses {
 /// summary.json (docs/results.md); `started`: when the job began (its timings).
 io::Json SummaryJson(const Plan& plan, const Built& built, const RunRecord& record, const Analyses& analyses,
                      std::chrono::steady_clock::time_point started);
+/// summary.json `notes` (and stderr's): the record's, and the residual vibration's (a run that
+/// ends before the maneuver does; a nonlinear residual that moved by more than 1e-3 after it).
+std::vector<std::string> RunNotes(const Plan& plan, const RunRecord& record);
 /// The console report.
 std::string Report(const Plan& plan, const RunRecord& record, double wall_time);
 /// history.csv: the reference, per scheme its vibration energy (and, linear in free space, the

@@ -144,14 +144,18 @@ std::optional<r::Figure> EigenvalueFigure(const PlotData& d) {
     Bad("plots.eigen_frequencies_hz", "as many modes as eigen_real_parts needed",
         std::to_string(d.eigen_frequencies_hz.cols()), std::to_string(d.eigen_real_parts.cols()));
   const int modes = static_cast<int>(d.eigen_real_parts.cols());
-  r::PlotPanel re{"", "t [s]", "real part [1/s]", {}, modes <= 10};
-  r::PlotPanel fr{"", "t [s]", "frequency [Hz]", {}, modes <= 10};
+  // A legend naming every track (mode k: the k-th eigenvalue by frequency), six to a column.
+  r::PlotPanel re{"", "t [s]", "real part [1/s]", {}, true};
+  r::PlotPanel fr{"", "t [s]", "frequency [Hz]", {}, true};
+  re.legend_columns = fr.legend_columns = std::max(1, (modes + 5) / 6);
+  fr.legend_corner = r::PlotPanel::Corner::kTopLeft;
   for (int k = 0; k < modes; ++k) {
     const std::string name = "mode " + std::to_string(k + 1);
     const Vec a = d.eigen_real_parts.col(k), b = d.eigen_frequencies_hz.col(k);
     const History ya(a.data(), a.data() + n), yb(b.data(), b.data() + n);
-    if (AnyFinite(ya)) re.series.push_back({d.eigen_times, ya, name, std::nullopt, 1.5, false});
-    if (AnyFinite(yb)) fr.series.push_back({d.eigen_times, yb, name, std::nullopt, 1.5, false});
+    const bool dashed = k >= 10;  // the colour cycle has ten: modes 11.. repeat them, dashed
+    if (AnyFinite(ya)) re.series.push_back({d.eigen_times, ya, name, std::nullopt, 1.5, dashed});
+    if (AnyFinite(yb)) fr.series.push_back({d.eigen_times, yb, name, std::nullopt, 1.5, dashed});
   }
   r::Figure f;
   f.title = "Frozen eigenvalues along the maneuver";

@@ -521,6 +521,18 @@ Vec ScaleModeShape(const model::Spacecraft& spacecraft, const Vec& shape, double
   return largest > 0 ? Vec(shape * (size / largest)) : shape;
 }
 
+namespace {
+
+// A view direction as text: "along +x" for an axis, else its components.
+std::string ViewName(const Vec3& v) {
+  const char* axes[3] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a)
+    if (std::abs(std::abs(v[a]) - v.norm()) <= 1e-12 * v.norm()) return std::string("along ") + (v[a] > 0 ? "+" : "-") + axes[a];
+  return "along (" + Format("%.3g", v[0]) + ", " + Format("%.3g", v[1]) + ", " + Format("%.3g", v[2]) + ")";
+}
+
+}  // namespace
+
 std::vector<NamedFile> MakeModePictures(const PicturesConfig& config, const model::Spacecraft& spacecraft,
                                         const std::vector<Vec>& shapes, const std::vector<double>& frequencies_hz) {
   CheckConfig(config);
@@ -549,16 +561,23 @@ std::vector<NamedFile> MakeModePictures(const PicturesConfig& config, const mode
     placed.push_back(Place(d, spacecraft, {Mat3::Identity(), Vec3::Zero(), ScaleModeShape(spacecraft, shapes[k], size)}, 1));
     titles.push_back("mode " + std::to_string(k + 1) + ":  " + Format("%.4g", frequencies_hz[k]) + " Hz");
   }
-  std::vector<r::Scene> scenes;
-  for (std::size_t i = 0; i < drawn.size(); ++i)
-    scenes.push_back(ShapeScene(d, placed[i], 1, mc.width, mc.height, titles[i], legend));
+  // Two orthogonal views side by side: along modes.view, and turned 90 degrees about modes.up
+  // (what moves along the first view's line of sight shows in the second).
+  const Vec3 side = mc.up.cross(mc.view).normalized();
+  std::vector<r::Scene> scenes, sides;
+  for (std::size_t i = 0; i < drawn.size(); ++i) {
+    scenes.push_back(ShapeScene(d, placed[i], 1, mc.width, mc.height, titles[i] + "   (view " + ViewName(mc.view) + ")", legend));
+    sides.push_back(ShapeScene(d, placed[i], 1, mc.width, mc.height, "(view " + ViewName(side) + ")", legend));
+  }
   const r::Camera camera = FitOrthographic(PolylinePoints(scenes), mc.view, mc.up, mc.width, mc.height, LabelBand(mc.height));
+  const r::Camera side_camera = FitOrthographic(PolylinePoints(sides), side, mc.up, mc.width, mc.height, LabelBand(mc.height));
   std::vector<NamedFile> files;
   std::vector<r::Image> images;
   r::Renderer renderer;
   for (std::size_t i = 0; i < drawn.size(); ++i) {
     scenes[i].camera = camera;
-    images.push_back(renderer.Render(scenes[i]));
+    sides[i].camera = side_camera;
+    images.push_back(r::Grid({renderer.Render(scenes[i]), renderer.Render(sides[i])}, 2));
     files.emplace_back("mode-" + std::to_string(drawn[i] + 1) + ".png", r::EncodePng(images.back()));
   }
   files.emplace_back("modes.png", r::EncodePng(r::Grid(images, PicturesConfig::Modes::kColumns)));
