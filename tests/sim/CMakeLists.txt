@@ -9,3 +9,4 @@ scole_test(sim_prescribed_drive_test prescribed_drive_test.cpp)
 scole_test(sim_mode_clusters_test mode_clusters_test.cpp)
 scole_test(sim_sensors_test sensors_test.cpp)
 target_include_directories(sim_sensors_test PRIVATE ${PROJECT_SOURCE_DIR}/src)  # sim/jobs/probes.hpp
+scole_test(sim_residual_test residual_test.cpp)

@@ -9,6 +9,7 @@
 
 #include "plan.hpp"
 #include "probes.hpp"
+#include "residual.hpp"
 #include "scole/sim/pictures.hpp"
 #include "scole/sim/simulation_job.hpp"
 
@@ -35,6 +36,7 @@ struct SchemeRecord {
   std::vector<Vec6> drive;
   SchemeMotion motion;          ///< for the pictures (when Plan::record_motion)
   ProbeRecord probes;           ///< sensors, lines of sight, attitude (RunRecord::probe_columns)
+  ResidualRecord residual;      ///< free-free flexible energy (free space; empty elsewhere)
 };
 
 /// The matrices of Eq. 50 (or its linearised orbit/laboratory counterpart) at one instant.
