@@ -4,7 +4,10 @@
 #   hub_torque:   the torque on the hub alone (the booms are shaken by their inertia);
 #   distributed:  Eq. 60: each mass element pushed with its share of the rigid motion.
 #   scole-sim data/configs/hub-slew45.yaml -o out/hub-slew45
-# The sweep data/sweeps/hub-boom-ei-tip-mass.yaml varies the booms' EI and the tip masses.
+# It reports the tip instrument's displacement and acceleration (sensors), its line-of-sight
+# error (pointing), boom a's root and mid-span loads, and the residual vibration after the
+# slew (summary.json residual.energy). The sweep data/sweeps/hub-boom-ei-tip-mass.yaml varies
+# the booms' EI and a tip mass.
 model: ../models/hub-two-booms.yaml
 environment:
   type: space
@@ -26,6 +29,14 @@ simulation:
   output_step: 0.02
 output:
   plots: true
+  sensors:                  # the instrument at the tip of boom a, and boom a's mid-span
+    - {name: tip_a, point: tip_a, measure: [displacement, acceleration], frame: [body, inertial]}
+    - {name: mid_a, member: boom_a, at: 0.5, measure: [displacement]}
+  pointing:                 # the instrument's line of sight, along x0 (normal to the boom)
+    - {name: instrument, point: tip_a, direction: x}
+  loads:                    # boom a where it leaves the hub, and at mid-span
+    - {name: root_a, member: boom_a, at: 0}
+    - {name: mid_a_load, member: boom_a, at: 0.5}
   timelapse:
     times: [0, 2, 4, 6, 8, 10, 12]
     amplification: 20

@@ -68,3 +68,5 @@ output:
     - {name: hub, point: H, measure: [displacement, acceleration]}   # body axes
   pointing:
     - {name: boresight, point: H, direction: z}
+  loads:                    # member internal loads (docs/results.md, "Member internal loads")
+    - {name: mast_root, member: mast_upper, at: 0}   # the mast where it leaves the shuttle (A)

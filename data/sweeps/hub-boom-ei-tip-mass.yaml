@@ -10,5 +10,7 @@ parameters:
     values: [3.0e3, 6.09e3, 1.2e4]      # N m^2
   - key: model.lumped_masses[instrument_a].mass
     values: [2, 5, 10]                  # kg
-report: [maneuver.final_time, energy.final.hub_torque, energy.final.distributed, energy.peak.hub_torque,
+report: [maneuver.final_time, residual.energy.hub_torque, residual.energy.distributed,
+         loads.root_a.hub_torque.moment_y.max_abs, loads.root_a.distributed.moment_y.max_abs,
+         pointing.instrument.hub_torque.peak_after_maneuver,
          "tip.by_scheme.hub_torque.min[0]"]

@@ -117,6 +117,11 @@ if(cli_python)
            COMMAND ${cli_python} ${cli_dir}/check_model_overrides.py ${sim} ${PROJECT_SOURCE_DIR}/tests/cli/data
                    ${cli_work}/model_overrides)
   set_tests_properties(cli_model_overrides PROPERTIES LABELS "cli" TIMEOUT 300)
+  # Member loads in a run against the rigid-boom closed forms (issue 14)
+  add_test(NAME cli_member_loads
+           COMMAND ${cli_python} ${cli_dir}/check_loads.py ${sim} ${PROJECT_SOURCE_DIR}/data/configs/hub-slew45.yaml
+                   ${cli_work}/member_loads)
+  set_tests_properties(cli_member_loads PROPERTIES LABELS "cli" TIMEOUT 300)
 endif()
 
 # --- --set, --print-config, error.json, signals, sweeps (issue 5) -----------------------------

@@ -1,4 +1,4 @@
-# expect: key 'output.pointing[0].name': duplicate sensor or pointing name (got 'hub'
+# expect: key 'output.pointing[0].name': duplicate sensor, pointing or load station name (got 'hub'
 # Mistake: a line of sight named as a sensor (their columns would collide).
 model: ../../models/scole.yaml
 environment:

@@ -1,4 +1,4 @@
-# expect: key 'output.sensors': sensors and lines of sight are sampled along a simulation run
+# expect: key 'output.sensors': sensors, lines of sight and member loads are sampled along a simulation run
 # Mistake: sensors in the modal analysis (a scenario without a simulation section).
 model: ../../models/scole.yaml
 environment:

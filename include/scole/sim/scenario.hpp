@@ -15,6 +15,7 @@
 #include "scole/io/config_override.hpp"
 #include "scole/maneuver/actuation.hpp"
 #include "scole/maneuver/maneuver_config.hpp"
+#include "scole/model/load_station_config.hpp"
 #include "scole/model/model_spec.hpp"
 #include "scole/model/statics.hpp"
 #include "scole/sim/build_cache.hpp"
@@ -277,6 +278,7 @@ struct Scenario {
   std::vector<std::string> warnings;
   std::vector<SensorConfig> sensors;       ///< output.sensors (checked against the model)
   std::vector<PointingConfig> pointing;    ///< output.pointing (checked against the model)
+  std::vector<model::LoadStationConfig> loads;  ///< output.loads: member-load stations (checked against the model)
 };
 
 /// Loads a scenario and the files it names, with `overrides` applied to the scenario's YAML

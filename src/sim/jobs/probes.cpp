@@ -140,12 +140,32 @@ Eigen::Matrix<double, 6, 1> Probes::Elastic(const Location& at, const Vec& u) co
   return at.N * d;
 }
 
-Probes::Probes(const Scenario& scenario, const model::Spacecraft& spacecraft)
+bool Probes::NeedsPreload(const Scenario& scenario) {
+  return !scenario.loads.empty() && scenario.simulation && scenario.simulation->consistent_stiffening;
+}
+
+Probes::Probes(const Scenario& scenario, const model::Spacecraft& spacecraft,
+               std::shared_ptr<const model::InertialPreload> preload)
     : sc_(spacecraft), spec_(scenario.model) {
   for (const SensorConfig& c : scenario.sensors)
     sensors_.push_back({c, c.point ? PointLocation(*c.point) : StationLocation(*c.member, *c.at)});
   for (const PointingConfig& c : scenario.pointing) pointing_.push_back({c, PointLocation(c.point)});
+  const std::vector<model::MemberStation> stations = model::ResolveLoadStations(spacecraft, scenario.loads);
+  for (std::size_t i = 0; i < stations.size(); ++i) loads_.push_back({scenario.loads[i].name, stations[i]});
+  if (NeedsPreload(scenario))
+    preload_ = preload ? std::move(preload) : std::make_shared<const model::InertialPreload>(spacecraft);
+  if (scenario.environment.type == EnvironmentType::kOrbit) earth_gm_ = scenario.model.units.earth_gm;
   AddColumns(scenario.model.units);
+}
+
+model::MemberLoadOptions Probes::LoadOptions(const model::MotionSample& s) const {
+  model::MemberLoadOptions o;
+  if (preload_) o.axial_preload = preload_->At(s);
+  // Orbit: the members fall with O; the gravity at O (body components) offsets the orbital
+  // acceleration of the sample (the gravity gradient over the structure is left out).
+  const double r = s.origin.norm();
+  if (earth_gm_ > 0 && r > 0) o.gravity = s.attitude.transpose() * (-earth_gm_ / (r * r * r) * s.origin);
+  return o;
 }
 
 void Probes::AddColumns(const UnitSystem& u) {
@@ -170,6 +190,11 @@ void Probes::AddColumns(const UnitSystem& u) {
       columns_.push_back({p.config.name, p.config.name + " error " + comp[k], std::string("error ") + comp[k], "rad",
                           ProbeColumn::Kind::kHistory});
   }
+  const std::string F = u.force, M = u.force + " " + u.length;
+  for (const LoadStation& l : loads_)
+    for (const auto& [key, unit] : {std::pair{"axial", F}, {"shear_y", F}, {"shear_z", F}, {"torque", M},
+                                    {"moment_y", M}, {"moment_z", M}})
+      columns_.push_back({l.name, l.name + " " + key, key, unit, ProbeColumn::Kind::kLoad});
   if (pointing_.empty()) return;
   using K = ProbeColumn::Kind;
   for (int k = 0; k < 3; ++k) columns_.push_back({"attitude", std::string("attitude ") + comp[k], "", "rad", K::kHistory});
@@ -224,6 +249,14 @@ void Probes::Add(const model::MotionSample& s, ProbeRecord& rec) const {
     const double angle = std::atan2(n.norm(), planned.dot(actual));
     rec.values[c++].push_back(angle);
     put(n.norm() > 0 ? Vec3(s.planned_attitude.transpose() * n * (angle / n.norm())) : Vec3::Zero());
+  }
+  if (!loads_.empty()) {
+    const model::MemberLoadOptions options = LoadOptions(s);
+    for (const LoadStation& l : loads_) {
+      const model::InternalLoads f = model::MemberLoads(sc_, l.at, s, options);
+      put(f.Force());
+      put(f.Moment());
+    }
   }
   if (pointing_.empty()) return;
   put(RotationVector(A));

@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include <memory>
+
+#include "scole/model/member_loads.hpp"
 #include "scole/model/motion_sample.hpp"
 #include "scole/model/spacecraft.hpp"
 #include "scole/sim/scenario.hpp"
@@ -21,8 +24,9 @@ struct ProbeColumn {
   std::string key;    ///< its key under the group in summary.json
   std::string unit;
   /// kSensor: extremes, end value, post-maneuver peak-to-peak; kPeak: peak, peak after the
-  /// maneuver, end value; kHistory: history.csv only.
-  enum class Kind { kSensor, kPeak, kHistory } kind = Kind::kSensor;
+  /// maneuver, end value; kHistory: history.csv only; kLoad: a member load, as kSensor (in
+  /// summary.json `loads`).
+  enum class Kind { kSensor, kPeak, kHistory, kLoad } kind = Kind::kSensor;
 };
 
 /// One scheme's probe histories: values[c][i] of column c at the record's i-th time.
@@ -39,7 +43,12 @@ struct ProbeRecord {
 /// element, fe/beam_element.hpp).
 class Probes {
  public:
-  Probes(const Scenario& scenario, const model::Spacecraft& spacecraft);
+  /// With load stations and consistent stiffening, `preload` gives the axial forces of the
+  /// rigid motion's inertial loads (built once per model: model::InertialPreload); null: built here.
+  Probes(const Scenario& scenario, const model::Spacecraft& spacecraft,
+         std::shared_ptr<const model::InertialPreload> preload = nullptr);
+  /// The scenario's output.loads with consistent stiffening: the loads need an InertialPreload.
+  static bool NeedsPreload(const Scenario& scenario);
   /// Something to sample: when false, no MotionSample is built (no cost).
   bool any() const { return !columns_.empty(); }
   const std::vector<ProbeColumn>& columns() const { return columns_; }
@@ -70,10 +79,20 @@ class Probes {
     PointingConfig config;
     Location at;
   };
+  struct LoadStation {
+    std::string name;
+    model::MemberStation at;
+  };
+  /// The member loads' options at sample `s`: the preload (consistent stiffening), and in
+  /// orbit the gravity at O (the free fall is not an inertial load of the members).
+  model::MemberLoadOptions LoadOptions(const model::MotionSample& s) const;
   const model::Spacecraft& sc_;
   const model::ModelSpec& spec_;
   std::vector<Sensor> sensors_;
   std::vector<Pointing> pointing_;
+  std::vector<LoadStation> loads_;
+  std::shared_ptr<const model::InertialPreload> preload_;  // consistent stiffening, with loads_
+  double earth_gm_ = 0;                                     // orbit: GM of the Earth, else 0
   std::vector<ProbeColumn> columns_;
   void AddColumns(const UnitSystem& u);
 };

@@ -8,6 +8,15 @@
 
 namespace scole::sim::jobs {
 
+namespace {
+// The member loads' inertial preload (12 static solutions), built once per model.
+std::shared_ptr<const model::InertialPreload> PreloadOf(const Scenario& s, const Built& built) {
+  if (!Probes::NeedsPreload(s)) return nullptr;
+  return built.Cached<model::InertialPreload>(
+      "member-load inertial preload", [&] { return std::make_shared<const model::InertialPreload>(built.spacecraft()); });
+}
+}  // namespace
+
 SchemeRecorder::SchemeRecorder(const Plan& plan, const Built& built, RunRecord& record, std::size_t scheme,
                                const ProgressFn& progress)
     : plan_(plan),
@@ -15,7 +24,7 @@ SchemeRecorder::SchemeRecorder(const Plan& plan, const Built& built, RunRecord& 
       record_(record),
       index_(scheme),
       progress_(progress),
-      probes_(*plan.scenario, built.spacecraft()) {
+      probes_(*plan.scenario, built.spacecraft(), PreloadOf(*plan.scenario, built)) {
   Pq_ = spacecraft_.T_deform().middleCols(spacecraft_.q_offset(), spacecraft_.num_q());
   u_full_.resize(spacecraft_.num_full());
   if (first()) record_.probe_columns = probes_.columns();

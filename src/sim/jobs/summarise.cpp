@@ -161,8 +161,10 @@ void ProbesJson(const Plan& plan, const RunRecord& record, io::Json& j) {
     if (col.kind == ProbeColumn::Kind::kHistory) continue;
     for (const SchemeRecord& R : record.schemes) {
       if (R.probes.values.size() <= c) continue;
-      const bool sensor = col.kind == ProbeColumn::Kind::kSensor;
-      io::Json& at = sensor ? j["sensors"][col.group][R.name][col.key]
+      const bool load = col.kind == ProbeColumn::Kind::kLoad;
+      const bool sensor = col.kind == ProbeColumn::Kind::kSensor || load;
+      io::Json& at = load     ? j["loads"][col.group][R.name][col.key]
+                     : sensor ? j["sensors"][col.group][R.name][col.key]
                      : col.group == "attitude" ? j["attitude"]["error"][R.name]
                                                : j["pointing"][col.group][R.name];
       ExtremesJson(record.times, R.probes.values[c], plan.maneuver_end, sensor, at);
@@ -527,6 +529,31 @@ std::vector<double> Magnitude(const SchemeRecord& R, std::size_t c, const RunRec
   return Padded(m, record);
 }
 
+// A load station's figure (plot-loads-<name>.png) from its six columns at c..c+5 (axial,
+// shear_y, shear_z, torque, moment_y, moment_z): the axial force, the resultant shear
+// sqrt(V_y^2 + V_z^2), the torque and the resultant bending moment sqrt(M_y^2 + M_z^2).
+PlotData::ProbeFigure LoadFigure(const RunRecord& record, std::size_t c) {
+  const std::vector<ProbeColumn>& cols = record.probe_columns;
+  const std::string& name = cols[c].group;
+  PlotData::ProbeFigure f{"plot-loads-" + FileSafe(name) + ".png", "Member loads at " + name, {}};
+  auto panel = [&](const std::string& title, std::size_t a, std::size_t b) {
+    PlotData::ProbePanel p{title, title + " [" + cols[a].unit + "]", {}};
+    for (const SchemeRecord& R : record.schemes) {
+      if (R.probes.values.size() <= b) continue;
+      std::vector<double> v = R.probes.values[a];
+      if (b != a)
+        for (std::size_t i = 0; i < v.size(); ++i) v[i] = std::hypot(v[i], R.probes.values[b][i]);
+      p.series.emplace_back(R.name, Padded(v, record));
+    }
+    f.panels.push_back(std::move(p));
+  };
+  panel("axial force (tension +)", c, c);
+  panel("resultant shear", c + 1, c + 2);
+  panel("torque", c + 3, c + 3);
+  panel("resultant bending moment", c + 4, c + 5);
+  return f;
+}
+
 // The plots of the probes: per sensor a figure (plot-sensor-<name>.png) with a panel per
 // measure and part, the translation's magnitude in the first frame asked for; the lines of
 // sight and the attitude error in plot-pointing.png. A curve per scheme.
@@ -541,6 +568,10 @@ std::vector<PlotData::ProbeFigure> ProbeFigures(const RunRecord& record) {
       for (const SchemeRecord& R : record.schemes)
         if (R.probes.values.size() > c) p.series.emplace_back(R.name, Padded(R.probes.values[c], record));
       pointing.panels.push_back(std::move(p));
+      continue;
+    }
+    if (col.kind == ProbeColumn::Kind::kLoad) {
+      if (col.key == "axial") figures.push_back(LoadFigure(record, c));
       continue;
     }
     // A sensor's translation: the x column of a (measure, part, frame) group of six.

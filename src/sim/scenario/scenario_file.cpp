@@ -137,13 +137,15 @@ struct OutputKeys {
   PicturesConfig::Use use;
   std::vector<SensorConfig>& sensors;
   std::vector<PointingConfig>& pointing;
+  std::vector<model::LoadStationConfig>& loads;
   template <typename Archive>
   void Serialize(Archive& a) {
     config.Serialize(a, use);
-    const Misplaced modal{true, "sensors and lines of sight are sampled along a simulation run",
+    const Misplaced modal{true, "sensors, lines of sight and member loads are sampled along a simulation run",
                           "remove the key, or add a simulation section"};
     a.Visit(Key("sensors", &sensors, {.form = Form::kFlowMap, .omit_zero = true}), use.plots, modal);
     a.Visit(Key("pointing", &pointing, {.form = Form::kFlowMap, .omit_zero = true}), use.plots, modal);
+    a.Visit(Key("loads", &loads, {.form = Form::kFlowMap, .omit_zero = true}), use.plots, modal);
   }
   void Validate() const { config.Validate(); }
 };
@@ -552,11 +554,21 @@ void CheckProbePoint(const ConfigNode& n, const std::string& name, const model::
 }
 
 // Sensors and lines of sight against the model: points, members, names used once.
+// A member a sensor or a load station sits on: of the structure, not the suspension's.
+void CheckProbeMember(const ConfigNode& n, const std::string& member, const model::ModelSpec& m, const char* what) {
+  if (m.suspension)
+    for (const std::string& sm : m.suspension->members)
+      if (sm == member) n.Fail(std::string("the suspension's members carry no ") + what, member, "a member of the structure");
+  for (const model::MemberSpec& mem : m.members)
+    if (mem.name == member) return;
+  n.Fail("unknown member", member, "a name under the model's 'members'");
+}
+
 void CheckProbes(const ConfigNode& r, const Scenario& s) {
-  std::vector<std::string> names;
+  std::vector<std::string> names;  // sensors, lines of sight and load stations label columns: each once
   auto unique = [&names](const ConfigNode& n, const std::string& name) {
     for (const std::string& prev : names)
-      if (prev == name) n["name"].Fail("duplicate sensor or pointing name", name, "a name used once");
+      if (prev == name) n["name"].Fail("duplicate sensor, pointing or load station name", name, "a name used once");
     names.push_back(name);
   };
   for (std::size_t i = 0; i < s.sensors.size(); ++i) {
@@ -564,13 +576,7 @@ void CheckProbes(const ConfigNode& r, const Scenario& s) {
     const SensorConfig& c = s.sensors[i];
     unique(n, c.name);
     if (c.point) CheckProbePoint(n["point"], *c.point, s.model);
-    if (!c.member) continue;
-    bool found = false;
-    for (const model::MemberSpec& mem : s.model.members) found = found || mem.name == *c.member;
-    if (s.model.suspension)
-      for (const std::string& m : s.model.suspension->members)
-        if (m == *c.member) n["member"].Fail("the suspension's members carry no sensor", *c.member, "a member of the structure");
-    if (!found) n["member"].Fail("unknown member", *c.member, "a name under the model's 'members'");
+    if (c.member) CheckProbeMember(n["member"], *c.member, s.model, "sensor");
   }
   for (std::size_t i = 0; i < s.pointing.size(); ++i) {
     const ConfigNode n = r["pointing"].At(i);
@@ -579,11 +585,16 @@ void CheckProbes(const ConfigNode& r, const Scenario& s) {
     unique(n, s.pointing[i].name);
     CheckProbePoint(n["point"], s.pointing[i].point, s.model);
   }
+  for (std::size_t i = 0; i < s.loads.size(); ++i) {
+    const ConfigNode n = r["loads"].At(i);
+    unique(n, s.loads[i].name);
+    CheckProbeMember(n["member"], s.loads[i].member, s.model, "load station");
+  }
 }
 
 void ReadOutput(const ConfigNode& r, Scenario& s, BuildCache*) {
   PicturesConfig p;
-  OutputKeys keys{p, PicturesUse(s), s.sensors, s.pointing};
+  OutputKeys keys{p, PicturesUse(s), s.sensors, s.pointing, s.loads};
   YamlReadArchive::Read(r, keys);
   s.pictures = p;
   CheckInstantsInRun(r, s);
@@ -647,7 +658,8 @@ void PrintOutput(const Scenario& s, YamlWriteArchive& a) {
   PicturesConfig p = *s.pictures;
   std::vector<SensorConfig> sensors = s.sensors;
   std::vector<PointingConfig> pointing = s.pointing;
-  OutputKeys keys{p, PicturesUse(s), sensors, pointing};
+  std::vector<model::LoadStationConfig> loads = s.loads;
+  OutputKeys keys{p, PicturesUse(s), sensors, pointing, loads};
   a.Visit(Key("output", &keys));
 }
 
