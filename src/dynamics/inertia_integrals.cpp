@@ -6,16 +6,16 @@
 
 #include "scole/fe/assembly.hpp"
 #include "scole/fe/modal.hpp"
+#include "scole/fe/quadrature.hpp"
 #include "scole/math/skew.hpp"
 
 namespace scole::dynamics {
 namespace {
 
-// 4-point Gauss-Legendre on [0, 1]: exact for the degree-6 products of cubic shapes.
-constexpr double kGx[4] = {0.0694318442029737, 0.3300094782075719, 0.6699905217924281,
-                           0.9305681557970263};
-constexpr double kGw[4] = {0.1739274225687269, 0.3260725774312731, 0.3260725774312731,
-                           0.1739274225687269};
+// 4-point Gauss-Legendre on [0, 1] (fe/quadrature.hpp): exact to degree 7, so for the products of
+// the cubic shapes with a cubic field (degree 6) and for the piece moments (degree 4).
+constexpr const double (&kGx)[4] = fe::kGauss4Points;
+constexpr const double (&kGw)[4] = fe::kGauss4Weights;
 
 constexpr int Eps(int i, int k, int l) {
   return (i == k || k == l || i == l) ? 0 : (((k - i + 3) % 3 == 1) ? 1 : -1);

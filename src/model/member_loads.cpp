@@ -7,16 +7,15 @@
 
 #include "scole/core/shortest_text.hpp"
 #include "scole/fe/assembly.hpp"
+#include "scole/fe/quadrature.hpp"
 
 namespace scole::model {
 namespace {
 
-// 4-point Gauss-Legendre on [0, 1]: exact to degree 7, so for the products of the cubic shapes
-// with the cubic acceleration field (degree 6) and for the piece moments (degree 4).
-constexpr double kGx[4] = {0.0694318442029737, 0.3300094782075719, 0.6699905217924281,
-                           0.9305681557970263};
-constexpr double kGw[4] = {0.1739274225687269, 0.3260725774312731, 0.3260725774312731,
-                           0.1739274225687269};
+// 4-point Gauss-Legendre on [0, 1] (fe/quadrature.hpp): exact to degree 7, so for the products of
+// the cubic shapes with a cubic field (degree 6) and for the piece moments (degree 4).
+constexpr const double (&kGx)[4] = fe::kGauss4Points;
+constexpr const double (&kGw)[4] = fe::kGauss4Weights;
 
 // One element's nodal vectors (12 global DOFs, body components): undeformed positions with zero
 // rotations (their interpolation is the straight undeformed axis, exactly), and the elastic

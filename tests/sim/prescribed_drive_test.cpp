@@ -16,20 +16,16 @@
 #include "scole/sim/scenario.hpp"
 #include "scole/sim/simulation_job.hpp"
 
+#include "sim_test_util.hpp"
+
 namespace scole::sim {
 namespace {
 
-std::string Source(const std::string& relative) { return std::string(SCOLE_SOURCE_DIR) + "/" + relative; }
+using test::Source;
 
-// A scratch directory of this test (removed and made again).
-std::string Scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("scole-prescribed-" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
+std::string Scratch(const std::string& name) { return test::Scratch("prescribed", name); }
 
-void Write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+using test::Write;
 
 // The beam of data/models/krb-beam.yaml with the hub's mass and inertia given, its stiffnesses
 // (EA, EI, GJ) times `stiffer`.

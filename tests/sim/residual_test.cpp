@@ -16,19 +16,16 @@
 #include "scole/sim/scenario.hpp"
 #include "scole/sim/simulation_job.hpp"
 
+#include "sim_test_util.hpp"
+
 namespace scole::sim {
 namespace {
 
-std::string Source(const std::string& relative) { return std::string(SCOLE_SOURCE_DIR) + "/" + relative; }
+using test::Source;
 
-std::string Scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("scole-residual-" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
+std::string Scratch(const std::string& name) { return test::Scratch("residual", name); }
 
-void Write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+using test::Write;
 
 // A hub carrying a 10 m beam (the bending of the Kane-Ryan-Banerjee beam, data/models/krb-beam.yaml;
 // EA a hundredth and the torsional inertia a hundred times its, so that the axial and torsion

@@ -19,17 +19,14 @@
 #include "scole/sim/simulation_job.hpp"
 #include "sim/jobs/probes.hpp"
 
+#include "sim_test_util.hpp"
+
 namespace scole::sim {
 namespace {
 
-std::string Scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("scole-sensors-" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
+std::string Scratch(const std::string& name) { return test::Scratch("sensors", name); }
 
-void Write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+using test::Write;
 
 constexpr double kEI = 2.0e4, kL = 6.0;  // the boom's bending stiffness [N m^2] and length [m]
 
