@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <string_view>
 
 #include "scole/math/skew.hpp"
 
@@ -236,7 +237,9 @@ void Probes::Add(const model::MotionSample& s, ProbeRecord& rec) const {
       for (const auto* part : {el, tot})
         for (const char* frame : SensorConfig::kFrames) {
           if (!sn.config.In(frame)) continue;
-          const bool body = frame == SensorConfig::kFrames[0];
+          // By content: the same literal may have two addresses (literals are not merged across
+          // translation units under AddressSanitizer).
+          const bool body = std::string_view(frame) == SensorConfig::kFrames[0];
           put(body ? part[m][0] : Vec3(A * part[m][0]));
           put(body ? part[m][1] : Vec3(A * part[m][1]));
         }
