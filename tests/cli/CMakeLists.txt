@@ -121,7 +121,7 @@ if(cli_python)
   add_test(NAME cli_member_loads
            COMMAND ${cli_python} ${cli_dir}/check_loads.py ${sim} ${PROJECT_SOURCE_DIR}/data/configs/hub-slew45.yaml
                    ${cli_work}/member_loads)
-  set_tests_properties(cli_member_loads PROPERTIES LABELS "cli" TIMEOUT 300)
+  set_tests_properties(cli_member_loads PROPERTIES LABELS "cli" TIMEOUT 1200)  # 14 s; 300 s under ASan
 endif()
 
 # --- --set, --print-config, error.json, signals, sweeps (issue 5) -----------------------------
