@@ -23,7 +23,7 @@ function(scole_module name)
   scole_target_warnings(scole_${name})
 endfunction()
 
-scole_module(core SOURCES core/error.cpp core/units.cpp DEPS Eigen3::Eigen)
+scole_module(core SOURCES core/error.cpp core/units.cpp core/input_file.cpp DEPS Eigen3::Eigen)
 scole_module(fe SOURCES fe/beam_element.cpp fe/mesh.cpp fe/assembly.cpp fe/modal.cpp
              DEPS scole::core)
 target_include_directories(scole_fe SYSTEM PRIVATE ${SCOLE_SPECTRA_INCLUDE})

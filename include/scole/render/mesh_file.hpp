@@ -12,7 +12,8 @@ namespace scole::render {
 /// (node transforms applied): polygons triangulated, identical vertices joined, normals
 /// generated where the file has none (flat, per face), points and lines dropped. The colour
 /// is TriangleMesh's default. Throws InputError naming the file and assimp's message if the
-/// file is missing, unreadable, or has no triangles.
+/// file is missing, unreadable, or has no triangles. Every file is read by scole::ReadInputFile
+/// (a regular file of bounded size: a FIFO or a device is refused).
 TriangleMesh LoadMesh(const std::string& path);
 
 }  // namespace scole::render
