@@ -2,6 +2,14 @@
 
 namespace scole {
 namespace {
+/// A value or key as shown in a message: in full up to 200 characters, else its start and its
+/// length (a 1 MB string in a file is not echoed whole).
+std::string Shown(const std::string& s) {
+  constexpr std::size_t kShown = 200, kHead = 60;
+  if (s.size() <= kShown) return s;
+  return s.substr(0, kHead) + "... (" + std::to_string(s.size()) + " characters)";
+}
+
 std::string Format(const SourceLocation& w, const std::string& key, const std::string& msg,
                    const std::string& value, const std::string& allowed) {
   std::string s;
@@ -9,11 +17,11 @@ std::string Format(const SourceLocation& w, const std::string& key, const std::s
   if (w.line > 0) s.append(":").append(std::to_string(w.line));
   if (w.column > 0) s.append(":").append(std::to_string(w.column));
   s.append(": ");
-  if (!key.empty()) s.append("key '").append(key).append("': ");
+  if (!key.empty()) s.append("key '").append(Shown(key)).append("': ");
   s.append(msg);
   if (!value.empty() || !allowed.empty()) {
     s.append(" (");
-    if (!value.empty()) s.append("got '").append(value).append("'");
+    if (!value.empty()) s.append("got '").append(Shown(value)).append("'");
     if (!value.empty() && !allowed.empty()) s.append("; ");
     if (!allowed.empty()) s.append("allowed: ").append(allowed);
     s.append(")");

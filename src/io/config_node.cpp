@@ -60,9 +60,47 @@ std::string ConfigNode::AsChoice(std::initializer_list<const char*> choices) con
 }
 double ConfigNode::Positive(bool allow_zero) const { return reader_->Positive(allow_zero); }
 
+namespace {
+
+// Emits `n` keeping what quoting meant: a quoted scalar ("20", tag "!") stays quoted, so that a
+// sweep value reads as the same text in the file would (yaml-cpp's own emitter drops the "!").
+// Aliases are written out: `budget` nodes at most, then the value is refused.
+void EmitAsWritten(YAML::Emitter& e, const YAML::Node& n, std::size_t& budget, const YamlReader& at) {
+  if (budget-- == 0)
+    at.Fail("the value is too large (aliases expanded)", "", "at most 100000 nodes in one value");
+  switch (n.Type()) {
+    case YAML::NodeType::Scalar:
+      if (n.Tag() == "!") e << YAML::DoubleQuoted;
+      e << n.Scalar();
+      return;
+    case YAML::NodeType::Sequence:
+      e << YAML::BeginSeq;
+      for (const YAML::Node& x : n) EmitAsWritten(e, x, budget, at);
+      e << YAML::EndSeq;
+      return;
+    case YAML::NodeType::Map:
+      e << YAML::BeginMap;
+      for (auto it = n.begin(); it != n.end(); ++it) {
+        e << YAML::Key;
+        EmitAsWritten(e, it->first, budget, at);
+        e << YAML::Value;
+        EmitAsWritten(e, it->second, budget, at);
+      }
+      e << YAML::EndMap;
+      return;
+    default:
+      e << YAML::Null;
+  }
+}
+
+}  // namespace
+
 std::string ConfigNode::FlowText() const {
   YAML::Emitter e;
-  e << YAML::Flow << reader_->node();
+  std::size_t budget = 100000;
+  e.SetSeqFormat(YAML::Flow);
+  e.SetMapFormat(YAML::Flow);
+  EmitAsWritten(e, reader_->node(), budget, *reader_);
   return e.c_str();
 }
 

@@ -24,6 +24,10 @@ using PathStep = std::variant<std::string, std::size_t, ByName>;
   throw InputError(o.origin, o.key, message, value, allowed);
 }
 
+/// The longest override value (its YAML text: a number, a word, a list or map), in characters:
+/// a maneuver table as a sweep value fits; each string in it is held to kMaxScalarChars.
+constexpr std::size_t kMaxOverrideChars = std::size_t{1} << 20;
+
 bool IsNameChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; }
 
 /// `a.b[2][0].c` -> a, b, 2, 0, c.
@@ -70,8 +74,12 @@ bool RemovesKey(const ConfigOverride& o) {
 
 YAML::Node ParseValue(const ConfigOverride& o) {
   if (RemovesKey(o)) return YAML::Node();
+  if (o.value.size() > kMaxOverrideChars)
+    Bad(o, "the value is too long", o.value, "at most " + std::to_string(kMaxOverrideChars) + " characters of YAML");
   try {
-    YAML::Node v = YAML::Load(o.value);
+    const std::vector<YAML::Node> docs = YAML::LoadAll(o.value);  // Load would drop a second one
+    if (docs.size() > 1) Bad(o, "a second YAML document (after '---') in the value", o.value, "one YAML value");
+    YAML::Node v = docs.empty() ? YAML::Node() : docs[0];
     if (!v || v.IsNull())
       Bad(o, "empty value", o.value, "a YAML value (number, word, [list], {map}), or null to remove the key");
     return v;
@@ -193,7 +201,11 @@ void SetAt(YAML::Node node, const std::vector<PathStep>& steps, std::size_t i, c
 
 ConfigOverride ParseSetArgument(const std::string& argument) {
   ConfigOverride o;
-  o.origin = {"--set " + argument, 0, 0};
+  // The origin names the argument in messages: a long one (a 27 000-digit value) by its start.
+  o.origin = {"--set " + (argument.size() <= 200 ? argument
+                                                 : argument.substr(0, 60) + "... (" + std::to_string(argument.size()) +
+                                                       " characters)"),
+              0, 0};
   const std::size_t eq = argument.find('=');
   if (eq == std::string::npos)
     throw InputError(o.origin, "", "expected key.path=value", argument, "e.g. --set maneuver.max_moment=20");

@@ -214,17 +214,16 @@ model::MemberSpec ReadMember(const YamlReader& r, const model::ModelSpec& m, std
   return mm;
 }
 
-model::LumpedMassSpec ReadLumpedMass(const YamlReader& r, const model::ModelSpec& m) {
+model::LumpedMassSpec ReadLumpedMass(const YamlReader& r, const model::ModelSpec& m, std::set<std::string>& names) {
   r.ExpectMap({"name", "point", "mass", "body", "source"});
   model::LumpedMassSpec l;
   l.where = r.where();
   l.name = r["name"].AsString();
-  for (const auto& other : m.lumped_masses)
-    if (other.name == l.name)
-      r["name"].Fail("duplicate lumped mass name", l.name,
-                     m.rigid_parts_urdf.empty() ? "a unique name"
-                                                : "a unique name (the links of " + m.rigid_parts_urdf +
-                                                      " with <inertial> are lumped masses too)");
+  if (!names.insert(l.name).second)
+    r["name"].Fail("duplicate lumped mass name", l.name,
+                   m.rigid_parts_urdf.empty() ? "a unique name"
+                                              : "a unique name (the links of " + m.rigid_parts_urdf +
+                                                    " with <inertial> are lumped masses too)");
   l.point = r["point"].AsString();
   if (!m.FindPoint(l.point)) r["point"].Fail("unknown point", l.point, PointNames(m));
   l.mass = r["mass"].Positive();
@@ -308,7 +307,9 @@ model::ModelSpec LoadModel(const std::string& path, const std::string& text,
   if (root.Has("lumped_masses")) {
     const YamlReader lm = root["lumped_masses"];
     lm.ExpectSequence();
-    for (std::size_t i = 0; i < lm.size(); ++i) m.lumped_masses.push_back(ReadLumpedMass(lm.At(i), m));
+    std::set<std::string> names;  // with the URDF's lumped masses
+    for (const auto& l : m.lumped_masses) names.insert(l.name);
+    for (std::size_t i = 0; i < lm.size(); ++i) m.lumped_masses.push_back(ReadLumpedMass(lm.At(i), m, names));
   }
   if (root.Has("suspension")) m.suspension = ReadSuspension(root["suspension"], m);
   CheckConnected(m, members);

@@ -2,28 +2,28 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <regex>
 #include <sstream>
+#include <unordered_set>
+
+#include "scole/core/input_file.hpp"
 
 namespace scole::io::detail {
 
-std::string ReadYamlText(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError({path, 0, 0}, "", "is a directory, not a file", "", "a YAML file");
-  std::ifstream in(path);
-  if (!in) throw InputError({path, 0, 0}, "", "cannot open file", "", "an existing, readable YAML file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string ReadYamlText(const std::string& path) { return ReadInputFile(path); }
 
 YAML::Node ParseYamlText(const std::string& path, const std::string& text) {
   try {
-    YAML::Node n = YAML::Load(text);
-    if (!n || n.IsNull()) throw InputError({path, 1, 1}, "", "the file is empty", "", "a YAML map");
-    return n;
+    // All documents, to refuse a second one (Load would drop it silently); one parse.
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1) {
+      const YAML::Mark m = docs[1].Mark();
+      throw InputError({path, m.is_null() ? 0 : m.line + 1, m.is_null() ? 0 : m.column + 1}, "",
+                       "a second YAML document (after '---') in the file", "",
+                       "one document: remove the second, or put its keys into the first");
+    }
+    if (docs.empty() || !docs[0] || docs[0].IsNull())
+      throw InputError({path, 1, 1}, "", "the file is empty", "", "a YAML map");
+    return docs[0];
   } catch (const YAML::Exception& e) {
     throw InputError({path, e.mark.line + 1, e.mark.column + 1}, "", "YAML syntax error: " + e.msg);
   }
@@ -82,16 +82,16 @@ std::string Scalar(const YAML::Node& n) {
 void YamlReader::ExpectMap() const {
   if (!node_.IsMap()) Fail("expected a map", Scalar(node_), "key: value pairs");
   // yaml-cpp accepts non-scalar and repeated keys; a strict reader does not.
-  std::vector<std::string> seen;
+  std::unordered_set<std::string> seen;  // O(1) per key: a model may have 10^5 points
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const YAML::Mark m = it->first.Mark();
     if (!it->first.IsScalar())
       throw InputError(Locate(path_, m), path_, "a key must be a plain name", Scalar(it->first), "a name");
     const std::string k = it->first.Scalar();
-    const std::string p = path_.empty() ? k : path_ + "." + k;
-    for (const auto& s : seen)
-      if (s == k) throw InputError(Locate(p, m), p, "duplicate key", k, "each key once");
-    seen.push_back(k);
+    const std::string p = path_.empty() ? k : path_ + "." + k.substr(0, 100);
+    if (k.size() > kMaxScalarChars)
+      throw InputError(Locate(p, m), p, "the key is too long", k, "at most " + std::to_string(kMaxScalarChars) + " characters");
+    if (!seen.insert(k).second) throw InputError(Locate(p, m), p, "duplicate key", k, "each key once");
   }
 }
 
@@ -159,15 +159,47 @@ std::optional<YamlReader> YamlReader::Find(const std::string& rel) const {
 
 std::string YamlReader::AsString() const {
   if (!node_.IsScalar()) Fail("expected a string", Scalar(node_), "a string");
+  if (node_.Scalar().size() > kMaxScalarChars)
+    Fail("the value is too long", node_.Scalar(), "at most " + std::to_string(kMaxScalarChars) + " characters");
   return node_.Scalar();
+}
+
+bool IsDecimalNumber(const std::string& s) {
+  // [+-]?(D+.?D*|.D+)([eE][+-]?D+)? with D = [0-9], in one pass (a std::regex recursed once
+  // per character and overflowed the stack on a 27 000-digit number).
+  std::size_t i = 0;
+  const std::size_t n = s.size();
+  const auto digits = [&] {
+    const std::size_t from = i;
+    while (i < n && s[i] >= '0' && s[i] <= '9') ++i;
+    return i - from;
+  };
+  const auto sign = [&] {
+    if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+  };
+  sign();
+  const std::size_t whole = digits();
+  std::size_t fraction = 0;
+  if (i < n && s[i] == '.') {
+    ++i;
+    fraction = digits();
+  }
+  if (whole == 0 && fraction == 0) return false;
+  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    sign();
+    if (digits() == 0) return false;
+  }
+  return i == n;
 }
 
 double YamlReader::AsDouble() const {
   if (!node_.IsScalar()) Fail("expected a number", Scalar(node_), "a number");
   const std::string s = node_.Scalar();
+  if (s.size() > kMaxNumberChars)
+    Fail("the number is too long", s, "a decimal number of at most " + std::to_string(kMaxNumberChars) + " characters");
   // Plain decimal numbers only: no quotes ("7"), no hexadecimal (0x10), no inf/nan.
-  static const std::regex kNumber(R"([+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?)");
-  if (node_.Tag() == "!" || !std::regex_match(s, kNumber)) Fail("expected a number", s, "a decimal number");
+  if (node_.Tag() == "!" || !IsDecimalNumber(s)) Fail("expected a number", s, "a decimal number");
   try {
     std::size_t used = 0;
     const double v = std::stod(s, &used);

@@ -83,11 +83,23 @@ class YamlReader {
   std::shared_ptr<const std::vector<ConfigOverride>> overrides_;
 };
 
+/// The longest string or key read from a YAML input, in characters (docs/config.md, "Size
+/// limits"): AsString and ExpectMap refuse longer ones, at their line and key.
+inline constexpr std::size_t kMaxScalarChars = 65536;
+/// The longest number, in characters: more than any double needs, and a bound on the work.
+inline constexpr std::size_t kMaxNumberChars = 100;
+
+/// True when `s` is a plain decimal number: [+-]?(D+.?D*|.D+)([eE][+-]?D+)?, D a digit 0-9.
+/// Linear in `s`, no recursion.
+bool IsDecimalNumber(const std::string& s);
+
 /// Parses a YAML file (no strictness yet); throws InputError on a missing file or a syntax error.
 YAML::Node LoadYamlFile(const std::string& path);
-/// A YAML file's text; throws InputError when it is a directory or cannot be opened.
+/// A YAML file's text (scole::ReadInputFile: a regular file of bounded size, opened once);
+/// throws InputError when it cannot be read.
 std::string ReadYamlText(const std::string& path);
-/// Parses YAML text read from `path`; throws InputError on a syntax error or an empty file.
+/// Parses YAML text read from `path`; throws InputError on a syntax error, an empty file or a
+/// second document (at its line).
 YAML::Node ParseYamlText(const std::string& path, const std::string& text);
 
 /// Sets each override's value in `root` (creating missing maps on the way). Throws InputError

@@ -15,7 +15,8 @@ struct SourceLocation {
 };
 
 /// Bad user input: a file that cannot be read, an unknown key, a wrong type, a value out of range.
-/// what() reads "file:line:column: key 'path': message (got 'value'; allowed: ...)".
+/// what() reads "file:line:column: key 'path': message (got 'value'; allowed: ...)"; a key or value longer
+/// than 200 characters is shown as its first 60 and its length.
 class InputError : public std::runtime_error {
  public:
   InputError(SourceLocation where, std::string key, std::string message,

@@ -65,7 +65,9 @@ class ConfigNode {
   std::string AsChoice(std::initializer_list<const char*> choices) const;  ///< one of `choices`
   /// A number > 0 (or >= 0 when `allow_zero`).
   double Positive(bool allow_zero = false) const;
-  /// The node as one line of flow-style YAML (20, nonlinear, [0, 1, 0], {a: 1}).
+  /// The node as one line of flow-style YAML (20, nonlinear, [0, 1, 0], {a: 1}); a quoted
+  /// scalar stays quoted ("20" is the string, not the number), aliases are written out (at
+  /// most 100000 nodes, else InputError).
   std::string FlowText() const;
 
   /// An error thrown with a key relative to this map (by a lower module's Validate(), or by
