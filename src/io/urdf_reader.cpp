@@ -5,12 +5,15 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <map>
 #include <sstream>
 
 #include "inertia_check.hpp"
+#include "scole/core/input_file.hpp"
 
 namespace scole::io::detail {
 namespace {
@@ -60,13 +63,12 @@ class Failer {
                          const std::string& allowed = {}) const {
     throw InputError(where_, key_, at + ": " + message, value, allowed);
   }
-  /// "file.urdf:LINE: link 'name'" for element "link" (or "joint"), the line found in the XML.
-  std::string Element(const TiXmlDocument& doc, const char* element, const std::string& name) const {
-    int line = 0;
-    for (const TiXmlElement* e = doc.RootElement()->FirstChildElement(element); e; e = e->NextSiblingElement(element))
-      if (e->Attribute("name") && name == e->Attribute("name")) line = e->Row();
+  /// "file.urdf:LINE: link 'name'" for element "link" (or "joint"), the line from `lines`.
+  std::string Element(const std::map<std::pair<std::string, std::string>, int>& lines, const char* element,
+                      const std::string& name) const {
+    const auto it = lines.find({element, name});
     std::string s = path_;
-    if (line > 0) s.append(":").append(std::to_string(line));
+    if (it != lines.end() && it->second > 0) s.append(":").append(std::to_string(it->second));
     return s.append(": ").append(element).append(" '").append(name).append("'");
   }
 
@@ -81,13 +83,78 @@ class Failer {
 namespace {
 
 std::string ReadText(const std::string& path, const Failer& f) {
-  std::error_code ec;
-  std::ifstream in(path);
-  if (std::filesystem::is_directory(path, ec) || !in)
-    f.Fail(path, "cannot open the URDF file", "", "an existing, readable URDF file (a path relative to the model file)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  try {
+    return ReadInputFile(path);
+  } catch (const InputError& e) {
+    f.Fail(path, e.message() == "cannot open file" ? "cannot open the URDF file" : "cannot read the URDF file: " + e.message(),
+           e.value(),
+           "an existing, readable URDF file (a path relative to the model file): " + e.allowed());
+  }
+}
+
+// The line (1-based) of offset `at` in `text`.
+int LineOf(const std::string& text, std::size_t at) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+}
+
+// Moves `i` from the '<' of a start tag past its '>' (quoted attribute values may hold '>');
+// true for an empty-element tag (<e/>).
+bool SkipStartTag(const std::string& x, std::size_t& i) {
+  const std::size_t n = x.size();
+  char quote = 0;
+  for (++i; i < n && (quote || x[i] != '>'); ++i)
+    if (quote ? x[i] == quote : (x[i] == '"' || x[i] == '\'')) quote = quote ? 0 : x[i];
+  const bool empty_element = i < n && x[i - 1] == '/';
+  ++i;
+  return empty_element;
+}
+
+// One linear pass over the XML text before any parser sees it: TinyXML (ours and urdfdom's)
+// recurses once per nesting level (30 000 levels: a stack overflow, or 45 s). Refuses more
+// than kMaxUrdfDepth levels or kMaxUrdfElements elements; malformed markup is left to TinyXML.
+void CheckXmlSize(const std::string& x, const std::string& path, const Failer& f) {
+  const std::size_t n = x.size();
+  std::size_t i = 0, elements = 0;
+  long depth = 0;
+  const auto skip_past = [&](const char* end) {
+    const std::size_t j = x.find(end, i);
+    i = j == std::string::npos ? n : j + std::strlen(end);
+  };
+  while ((i = x.find('<', i)) != std::string::npos) {
+    if (x.compare(i, 4, "<!--") == 0) {
+      skip_past("-->");
+    } else if (x.compare(i, 9, "<![CDATA[") == 0) {
+      skip_past("]]>");
+    } else if (x.compare(i, 2, "<?") == 0) {
+      skip_past("?>");
+    } else if (x.compare(i, 2, "<!") == 0) {  // <!DOCTYPE ... [ internal subset ] >
+      int brackets = 0;
+      for (++i; i < n && !(x[i] == '>' && brackets == 0); ++i) brackets += x[i] == '[' ? 1 : x[i] == ']' ? -1 : 0;
+      ++i;
+    } else if (x.compare(i, 2, "</") == 0) {
+      depth = std::max(0L, depth - 1);
+      skip_past(">");
+    } else {
+      const std::size_t start = i;
+      const bool empty_element = SkipStartTag(x, i);
+      if (++elements > kMaxUrdfElements)
+        f.Fail(path + ":" + std::to_string(LineOf(x, start)), "too many XML elements", "more than " + std::to_string(kMaxUrdfElements),
+               "at most " + std::to_string(kMaxUrdfElements) + " elements in a URDF file");
+      if (!empty_element && ++depth > static_cast<long>(kMaxUrdfDepth))
+        f.Fail(path + ":" + std::to_string(LineOf(x, start)), "XML elements nested too deeply",
+               "more than " + std::to_string(kMaxUrdfDepth) + " levels",
+               "at most " + std::to_string(kMaxUrdfDepth) + " levels (a URDF needs about 5)");
+    }
+  }
+}
+
+// The line of each <link> and <joint> element by name (the last one of a name, as urdfdom).
+std::map<std::pair<std::string, std::string>, int> ElementLines(const TiXmlDocument& doc) {
+  std::map<std::pair<std::string, std::string>, int> lines;
+  for (const char* element : {"link", "joint"})
+    for (const TiXmlElement* e = doc.RootElement()->FirstChildElement(element); e; e = e->NextSiblingElement(element))
+      if (e->Attribute("name")) lines[{element, e->Attribute("name")}] = e->Row();
+  return lines;
 }
 
 urdf::ModelInterfaceSharedPtr ParseModel(const std::string& xml, const std::string& path, const Failer& f) {
@@ -166,6 +233,7 @@ UrdfRigidParts ReadUrdfRigidParts(const std::string& path, const UnitSystem& uni
                                   const std::string& key) {
   const Failer f(path, where, key);
   const std::string xml = ReadText(path, f);
+  CheckXmlSize(xml, path, f);
   // urdfdom's tinyxml says what is wrong with malformed XML but not where: parse it here first.
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
@@ -173,10 +241,11 @@ UrdfRigidParts ReadUrdfRigidParts(const std::string& path, const UnitSystem& uni
     f.Fail(path + ":" + std::to_string(doc.ErrorRow()) + ":" + std::to_string(doc.ErrorCol()),
            std::string("malformed XML: ") + doc.ErrorDesc(), "", "well-formed XML");
   const urdf::ModelInterfaceSharedPtr model = ParseModel(xml, path, f);
+  const auto lines = ElementLines(doc);
 
   UrdfRigidParts out;
   const urdf::LinkConstSharedPtr root = model->getRoot();
-  const std::string root_at = f.Element(doc, "link", root->name);
+  const std::string root_at = f.Element(lines, "link", root->name);
   if (!root->inertial)
     f.Fail(root_at, "the root link is the reference body and needs an <inertial>", "", "<inertial> with mass and inertia");
   out.body.name = root->name;
@@ -186,13 +255,13 @@ UrdfRigidParts ReadUrdfRigidParts(const std::string& path, const UnitSystem& uni
   std::vector<std::pair<urdf::LinkConstSharedPtr, Frame>> links{{root, Frame{}}};
   for (std::size_t i = 0; i < links.size(); ++i) {
     const auto [link, X] = links[i];
-    const std::string at = f.Element(doc, "link", link->name);
+    const std::string at = f.Element(lines, "link", link->name);
     if (link != root) AddPart(*link, X, at, root->name, units, where, f, out);
     AddVisuals(*link, X, at, path, units.length_in_m, f, out);
     for (const auto& j : link->child_joints) {
       static const char* const kTypes[] = {"unknown", "revolute", "continuous", "prismatic", "floating", "planar", "fixed"};
       if (j->type != urdf::Joint::FIXED)
-        f.Fail(f.Element(doc, "joint", j->name), "only fixed joints are allowed", kTypes[j->type],
+        f.Fail(f.Element(lines, "joint", j->name), "only fixed joints are allowed", kTypes[j->type],
                "fixed: the rigid parts are one rigid body; flexible parts are members");
       links.emplace_back(model->getLink(j->child_link_name), X * ToFrame(j->parent_to_joint_origin_transform));
     }

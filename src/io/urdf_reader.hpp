@@ -19,10 +19,17 @@ struct UrdfRigidParts {
   std::vector<model::VisualMeshSpec> meshes;         ///< every <visual> with a <mesh>
 };
 
+/// The deepest nesting of XML elements in a URDF file (docs/config.md, "Size limits"): a URDF
+/// needs about 5 levels; TinyXML recurses once per level.
+inline constexpr std::size_t kMaxUrdfDepth = 100;
+/// The most XML elements in a URDF file: far more than a spacecraft's rigid parts need.
+inline constexpr std::size_t kMaxUrdfElements = 100000;
+
 /// Reads the URDF at `path` (SI by definition) and converts it to `units`. Every link must hang
 /// from the root by fixed joints. Errors are InputErrors at `where`/`key` (the YAML entry that
 /// named the file) whose message names the URDF file, the element and the bad value. urdfdom's
-/// console output is captured for that message, never printed.
+/// console output is captured for that message, never printed. The file is read by
+/// scole::ReadInputFile and its nesting and element count are checked before any parser sees it.
 UrdfRigidParts ReadUrdfRigidParts(const std::string& path, const UnitSystem& units,
                                   const SourceLocation& where, const std::string& key);
 
