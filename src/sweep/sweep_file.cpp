@@ -14,6 +14,8 @@ using io::ConfigNode;
 
 namespace {
 
+/// The most cases a sweep may have (docs/config.md, "Size limits"): case ids are 4+ digits of
+/// an int, and a million case directories is already more than a file system likes.
 constexpr std::size_t kMaxCases = 1000000;
 
 /// A parameter of the grid (listed values) or of the random draws (uniform on [lo, hi]).
@@ -80,14 +82,28 @@ void AddColumn(SweepSpec& s, const std::string& key) {
 }
 
 /// The grid (Cartesian product of the listed values, the first parameter varying slowest),
-/// times `samples` draws of the uniform parameters at each grid point.
+/// times `samples` draws of the uniform parameters at each grid point. Refuses more than
+/// kMaxCases cases, counting the `extra_cases` listed under `cases` too.
 void ExpandGrid(SweepSpec& s, const std::vector<Parameter>& params, int samples, std::uint64_t seed,
-                const ConfigNode& where) {
+                std::size_t extra_cases, const ConfigNode& where) {
+  // Counted before any case is made, each product checked against the limit before it is
+  // formed (so nothing overflows: 1024 values on each of 7 axes are 2^70 cases).
   std::size_t grid = 1;
-  for (const auto& p : params)
-    if (!p.uniform) grid *= p.values.size();
-  if (grid * static_cast<std::size_t>(samples) > kMaxCases)
-    where.Fail("too many cases", std::to_string(grid * static_cast<std::size_t>(samples)), "at most 1000000");
+  std::string count;  // the product as the user sees it ("1024 x 1024 x ...")
+  bool too_many = false;
+  for (const auto& p : params) {
+    if (p.uniform) continue;
+    count += (count.empty() ? "" : " x ") + std::to_string(p.values.size());
+    too_many = too_many || p.values.size() > kMaxCases / grid;
+    if (!too_many) grid *= p.values.size();
+  }
+  const std::size_t n = static_cast<std::size_t>(samples);
+  if (samples > 1) count += " x " + std::to_string(samples) + " samples";
+  too_many = too_many || n > kMaxCases / grid;
+  if (too_many || grid * n + extra_cases > kMaxCases)
+    where.Fail("too many cases", (too_many ? count : std::to_string(grid * n)) +
+                                     (extra_cases ? " + " + std::to_string(extra_cases) + " listed" : ""),
+               "at most " + std::to_string(kMaxCases) + " cases in all");
   std::mt19937_64 g(seed);
   for (std::size_t point = 0; point < grid; ++point) {
     for (int k = 0; k < samples; ++k) {
@@ -184,7 +200,9 @@ SweepSpec LoadSweep(const std::string& path) {
   } else if (root.Has("seed")) {
     root["seed"].Fail("'seed' without a uniform parameter", "", "remove the key");
   }
-  if (!params.empty()) ExpandGrid(s, params, samples, seed, root["parameters"]);
+  const std::size_t listed = root.Has("cases") && root["cases"].IsSequence() ? root["cases"].size() : 0;
+  if (listed > kMaxCases) root["cases"].Fail("too many cases", std::to_string(listed), "at most 1000000 cases in all");
+  if (!params.empty()) ExpandGrid(s, params, samples, seed, listed, root["parameters"]);
   if (root.Has("cases")) ReadCases(s, root["cases"]);
   if (s.cases.empty()) root.Fail("no cases", "", "'parameters' and/or 'cases'");
 
