@@ -235,6 +235,11 @@ add_test(NAME cli_robust
                  ${cli_work}/robust)
 set_tests_properties(cli_robust PROPERTIES LABELS "cli" TIMEOUT 300)
 
+# Hostile and extreme input (issue 15): FIFOs, /dev/zero, huge numbers and strings, deep URDF,
+# 2^70 sweep cases, a second YAML document, a quoted sweep value: exit 1 promptly, never a signal.
+add_test(NAME cli_hostile COMMAND ${cli_python} ${cli_dir}/check_hostile.py ${sim} ${cli_work}/hostile)
+set_tests_properties(cli_hostile PROPERTIES LABELS "cli" TIMEOUT 300)
+
 # --hdf5: results.h5 beside the CSVs (its content: tests/io/hdf5_test.cpp).
 if(SCOLE_HAVE_HDF5)
   add_test(NAME cli_hdf5

@@ -257,5 +257,49 @@ TEST(sweep_Cache, TwoThreadsBuildTheModelOnceAndTabulateAsOne) {
   EXPECT_GE(builds[2].size(), 4u) << "the model file, the model, the quasi-modal operator, its single-axis matrices";
 }
 
+// Issue 15, class 2b: the case count is computed with overflow checks before any case is made.
+// 1024 values on each of 7 axes are 2^70 cases (the product wrapped to 0: "no cases"; other
+// counts divided by zero or generated cases until memory ran out).
+TEST_F(sweep_Spec, CaseCountsBeyondTheLimitAreRefusedWithoutOverflow) {
+  std::string values;
+  for (int k = 0; k < 1024; ++k) values += (k ? ", " : "") + std::to_string(k);
+  std::string axes;
+  for (int a = 0; a < 7; ++a) axes += "  - {key: modes.count, values: [" + values + "]}\n";
+  const std::string e = ErrorOf("base: base.yaml\nparameters:\n" + axes);
+  EXPECT_NE(e.find("sweep.yaml:3:3: key 'parameters': too many cases (got '1024 x 1024 x 1024 x 1024 x 1024 x 1024 x 1024'; "
+                   "allowed: at most 1000000 cases in all)"),
+            std::string::npos) << e;
+  std::string twos;  // 2^64 exactly: wrapped to 0 before
+  for (int a = 0; a < 64; ++a) twos += "  - {key: modes.count, values: [4, 5]}\n";
+  EXPECT_NE(ErrorOf("base: base.yaml\nparameters:\n" + twos).find("too many cases"), std::string::npos);
+  // The limit counts the listed cases too: 1000 x 1000 grid points and one case are one too many.
+  std::string thousand;
+  for (int k = 0; k < 1000; ++k) thousand += (k ? ", " : "") + std::to_string(k);
+  EXPECT_NE(ErrorOf("base: base.yaml\nparameters:\n  - {key: a, values: [" + thousand + "]}\n  - {key: b, values: [" +
+                    thousand + "]}\ncases: [{a: 1}]\n").find("too many cases (got '1000000 + 1 listed'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("base: base.yaml\nparameters: [{key: a, uniform: [0, 1]}, {key: b, values: [" + thousand +
+                    "]}]\nsamples: 1001\nseed: 1\n").find("too many cases (got '1000 x 1001 samples'"),
+            std::string::npos);
+}
+
+// Issue 15, class 7: a quoted value in a sweep is a string, as in a file or --set: the case's
+// override keeps the quotes (it ran as the number 20 before), also inside lists and maps.
+TEST_F(sweep_Spec, QuotedValuesStayStrings) {
+  const SweepSpec s = LoadSweep(Sweep(
+      "base: base.yaml\n"
+      "parameters:\n"
+      "  - {key: maneuver.max_moment, values: [\"20\", 20, '7', [\"1\", 2], {a: \"3\"}]}\n"
+      "cases:\n"
+      "  - {maneuver.max_moment: \"30\"}\n"));
+  ASSERT_EQ(s.cases.size(), 6u);
+  EXPECT_EQ(s.cases[0].overrides[0].value, "\"20\"");
+  EXPECT_EQ(s.cases[1].overrides[0].value, "20");
+  EXPECT_EQ(s.cases[2].overrides[0].value, "\"7\"");
+  EXPECT_EQ(s.cases[3].overrides[0].value, "[\"1\", 2]");
+  EXPECT_EQ(s.cases[4].overrides[0].value, "{a: \"3\"}");
+  EXPECT_EQ(s.cases[5].overrides[0].value, "\"30\"");
+}
+
 }  // namespace
 }  // namespace scole::sweep
