@@ -28,6 +28,11 @@ using PathStep = std::variant<std::string, std::size_t, ByName>;
 /// a maneuver table as a sweep value fits; each string in it is held to kMaxScalarChars.
 constexpr std::size_t kMaxOverrideChars = std::size_t{1} << 20;
 
+/// The longest key path of an override, in characters and in steps (keys and list indices):
+/// the deepest key of a scenario has fewer than 10.
+constexpr std::size_t kMaxKeyPathChars = 1000;
+constexpr std::size_t kMaxKeyPathSteps = 100;
+
 bool IsNameChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; }
 
 /// `a.b[2][0].c` -> a, b, 2, 0, c.
@@ -36,6 +41,9 @@ std::vector<PathStep> ParseKeyPath(const ConfigOverride& o) {
       "map keys joined by '.', list elements as [i] or [name] (e.g. maneuver.table[1][0], model.members[mast].elements)";
   std::vector<PathStep> steps;
   const std::string& k = o.key;
+  // The tree is walked recursively, one call per step (60 000 steps overflowed the stack).
+  if (k.size() > kMaxKeyPathChars)
+    Bad(o, "the key path is too long", k, "at most " + std::to_string(kMaxKeyPathChars) + " characters");
   std::size_t i = 0;
   while (i < k.size()) {
     if (!steps.empty()) {
@@ -62,6 +70,9 @@ std::vector<PathStep> ParseKeyPath(const ConfigOverride& o) {
     steps.emplace_back(k.substr(start, i - start));
   }
   if (steps.empty()) Bad(o, "empty key path", k, kAllowed);
+  if (steps.size() > kMaxKeyPathSteps)
+    Bad(o, "the key path has too many steps", std::to_string(steps.size()) + " steps",
+        "at most " + std::to_string(kMaxKeyPathSteps) + " keys and indices");
   return steps;
 }
 

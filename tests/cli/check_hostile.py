@@ -6,7 +6,8 @@ exit 1 and one "scole-sim: error: ..." line naming the file, never a signal, a h
     URDF and a sweep's base (a FIFO blocked open() and ignored SIGTERM; /dev/zero was read
     until memory ran out);
   - generated large inputs: a 27 000-digit number in the file and by --set (a crash in the
-    number check), a 1 MB string, a URDF nested 30 000 deep, a sweep of 2^70 cases;
+    number check), a 1 MB string, a --set key path of 60 000 steps (a stack overflow), a URDF
+    nested 30 000 deep, a sweep of 2^70 cases;
   - a second YAML document in the scenario;
   - a quoted "5" as a sweep value is a string, as in the file: that case is an input_error.
 
@@ -91,6 +92,8 @@ def main(argv):
         "count: 4", "count: " + digits)), "-q", "-o", out], "n.yaml:5:10: key 'modes.count': the number is too long", problems)
     expect_error("a 1 MB string", [sim, write(work, "long.yaml", scenario("x" * (1 << 20))), "-q", "-o", out],
                  "long.yaml:1:8: key 'model': the value is too long", problems)
+    expect_error("a --set key path of 60 000 steps", [sim, ok, "-q", "-o", out, "--set", "a." * 60000 + "b=1"],
+                 "the key path is too long", problems)
     deep = write(work, "deep.urdf", URDF_HEAD + "<a>" * 30000 + "</a>" * 30000 + "\n" + URDF_TAIL)
     deep_model = write(work, "deep.yaml", MODEL.format(body=f"rigid_parts: {{urdf: {deep}, attached: [A]}}", points=""))
     expect_error("a URDF nested 30 000 deep", [sim, write(work, "sd.yaml", scenario(deep_model)), "-q", "-o", out],

@@ -66,6 +66,13 @@ TEST_F(io_Hostile, LongNumbersAndStringsAreLengthErrors) {
   const std::string set_string =
       ErrorOf([&] { LoadModel(model, ReadModelText(model), {ParseSetArgument("name=" + mb)}); });
   EXPECT_TRUE(Has(set_string, "--set name=xxx") && Has(set_string, "key 'name': the value is too long")) << set_string.substr(0, 400);
+  // A key path of 60 000 steps overflowed the stack (one recursive call per step).
+  std::string deep_key;
+  for (int i = 0; i < 60000; ++i) deep_key += "a.";
+  const std::string steps = ErrorOf([&] { ParseSetArgument(deep_key + "b=1"); });
+  EXPECT_TRUE(Has(steps, "the key path is too long") && Has(steps, "at most 1000 characters")) << steps.substr(0, 400);
+  const std::string many_steps = ErrorOf([&] { ParseSetArgument(deep_key.substr(0, 2 * 101) + "b=1"); });
+  EXPECT_TRUE(Has(many_steps, "the key path has too many steps (got '102 steps'")) << many_steps;
   const std::string set_huge = ErrorOf([&] { ParseSetArgument("name=[" + mb + "]"); });
   EXPECT_TRUE(Has(set_huge, "the value is too long") && Has(set_huge, "at most 1048576 characters of YAML"))
       << set_huge.substr(0, 400);
