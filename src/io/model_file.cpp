@@ -1,9 +1,9 @@
 #include "scole/io/model_file.hpp"
 
 #include <filesystem>
-#include <functional>
 #include <map>
 #include <set>
+#include <utility>
 
 #include "inertia_check.hpp"
 #include "urdf_reader.hpp"
@@ -92,10 +92,16 @@ ConnectionSpec ReadConnection(const YamlReader& r, bool is_joint, const model::M
 // part has a singular stiffness (it would float away) and is rejected here, with its name.
 void CheckConnected(const model::ModelSpec& m, const YamlReader& members) {
   std::map<std::string, std::string> parent;
-  std::function<std::string(const std::string&)> find = [&](const std::string& a) {
-    auto it = parent.find(a);
-    if (it == parent.end() || it->second == a) return parent[a] = a;
-    return it->second = find(it->second);
+  // Union-find without recursion (a chain of 10^5 members would be as deep).
+  const auto find = [&](const std::string& a) {
+    std::string root = a;
+    for (auto it = parent.find(root); it != parent.end() && it->second != root; it = parent.find(root)) root = it->second;
+    parent[root] = root;
+    for (std::string x = a; x != root;) {  // path compression
+      std::string& up = parent[x];
+      x = std::exchange(up, root);
+    }
+    return root;
   };
   auto in_suspension = [&](const std::string& n) {
     return m.suspension && m.suspension->members[0] == n;
