@@ -1,5 +1,6 @@
 // render::LoadMesh (assimp): the shipped shuttle plate, OBJ / STL / glTF, and broken files.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cstring>
 
@@ -129,6 +130,28 @@ TEST_F(render_MeshFiles, MissingAndBrokenFilesAreInputErrorsNamingTheFile) {
   expect_error(Write("truncated.stl", stl));
   expect_error(Write("garbage.obj", "this is not a mesh\n"));
   expect_error(Write("unknown.xyz", "1 2 3\n"));
+}
+
+// Issue 15, class 5: a mesh is read through scole::ReadInputFile (an assimp IOSystem): a FIFO
+// (which blocked) and a device are refused with the reason, and so is an OBJ whose .mtl is one.
+TEST_F(render_MeshFiles, SpecialFilesAreRefused) {
+  auto error_of = [](const std::string& path) -> std::string {
+    try {
+      LoadMesh(path);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string fifo = Path("fifo.obj");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_NE(error_of(fifo).find("cannot load the mesh: " + fifo + ": not a regular file (got 'a FIFO"), std::string::npos)
+      << error_of(fifo);
+  const std::string mtl = Path("m.mtl");
+  ASSERT_EQ(::mkfifo(mtl.c_str(), 0600), 0);
+  const std::string obj = Write("m.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_NE(error_of(obj).find(mtl + ": not a regular file"), std::string::npos) << error_of(obj);
+  EXPECT_NE(error_of("/dev/zero").find("/dev/zero: not a regular file"), std::string::npos) << error_of("/dev/zero");
 }
 
 }  // namespace
