@@ -22,6 +22,8 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)   # plsexit, plsabort:
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(Freetype REQUIRED)
 find_package(assimp 5.2 REQUIRED)
+# OpenSSL's libcrypto (libssl-dev): SHA-256 of the result manifests (io/sha256.cpp only).
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 # Threads (sweep worker pool).
 find_package(Threads REQUIRED)
 # OpenMPI (libopenmpi-dev, openmpi-bin): optional; with it `mpiexec -n N scole-sim sweep ...`

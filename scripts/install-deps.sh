@@ -7,7 +7,7 @@ pkgs=(cmake g++ make pkgconf
   libosmesa6-dev libgl-dev libyaml-cpp-dev libgtest-dev libgmock-dev libpng-dev
   libfreetype-dev fonts-dejavu-core libstb-dev
   libopenmpi-dev openmpi-bin libbenchmark-dev libhdf5-dev
-  libplplot-dev plplot-driver-cairo libspectra-dev python3)
+  libplplot-dev plplot-driver-cairo libspectra-dev libssl-dev python3)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -41,7 +41,9 @@ scole_module(dynamics SOURCES dynamics/inertia_integrals.cpp dynamics/flexible_b
 scole_module(maneuver SOURCES maneuver/profile.cpp maneuver/actuation.cpp maneuver/maneuver_config.cpp
              DEPS scole::model)
 scole_module(io SOURCES io/yaml_reader.cpp io/config_node.cpp io/yaml_archive.cpp io/config_override.cpp io/csv.cpp io/hdf5_results.cpp io/model_file.cpp io/urdf_reader.cpp io/json.cpp
-             DEPS scole::model PRIVATE_DEPS yaml-cpp::yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge)
+                        io/atomic_outputs.cpp io/sha256.cpp
+             DEPS scole::model PRIVATE_DEPS yaml-cpp::yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge
+                          OpenSSL::Crypto)
 scole_module(sim SOURCES sim/scenario/scenario_file.cpp sim/run_case.cpp sim/build_cache.cpp
                          sim/jobs/plan.cpp sim/jobs/record.cpp sim/jobs/linearised.cpp
                          sim/jobs/run_nonlinear.cpp sim/jobs/run_linear.cpp sim/jobs/analyses.cpp

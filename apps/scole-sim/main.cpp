@@ -12,6 +12,7 @@
 
 #include "progress_bar.hpp"
 #include "scole/core/error.hpp"
+#include "scole/io/atomic_outputs.hpp"
 #include "scole/io/hdf5_results.hpp"
 #include "scole/io/json.hpp"
 #include "scole/sim/run_case.hpp"
@@ -31,8 +32,9 @@ Runs the scenario in CONFIG.yaml (docs/config.md): without a 'simulation' sectio
 properties, static equilibrium under gravity (laboratory) and natural modes (beside the
 paper's values with a reference file); with one, the maneuver and the equations of motion integrated with CVODE.
 
-  -o DIR          write DIR/summary.json and DIR/modes.csv or DIR/history.csv (whole, or not
-                  at all); a failed run writes DIR/error.json instead
+  -o DIR          write DIR/summary.json and DIR/modes.csv or DIR/history.csv (DIR replaced
+                  as a whole, with its manifest.json); a failed run writes DIR/error.json
+                  instead. DIR must be absent, empty or an earlier result directory
   --hdf5          also write DIR/results.h5: the CSV tables and summary.json in one file
   --set K=V       override one value of CONFIG before it is read (repeatable), e.g.
                   --set maneuver.max_moment=20 --set simulation.solver.method=bdf;
@@ -97,6 +99,7 @@ std::optional<int> ParseOption(const std::vector<std::string>& args, bool sweep,
   if (s == "-o") {
     const auto v = Value(args, i);
     if (!v) return Usage("-o needs a directory");
+    if (v->empty()) return Usage("-o '': an empty directory name (allowed: a directory path)");
     a.out_dir = *v;
   } else if (s == "--quiet" || s == "-q") {
     a.quiet = true;
@@ -281,10 +284,9 @@ int RunSweep(const std::vector<std::string>& args, int* argc, char*** argv) {
               << " cases; sweep.csv not written (run again with --resume)\n";
     return 128 + (stopped ? stopped : 15);
   }
-  scole::io::AtomicOutputs out(a.out_dir);
-  out.Add("sweep.csv", scole::sweep::SweepTable(spec, all));
-  try {
-    out.Commit();
+  try {  // written whole: a fresh file beside it, renamed over sweep.csv
+    scole::io::WriteFileAtomically((std::filesystem::path(a.out_dir) / "sweep.csv").string(),
+                                   scole::sweep::SweepTable(spec, all));
   } catch (const scole::InputError& e) {
     std::cerr << "scole-sim: error: " << e.what() << "\n";
     return 1;

@@ -1,6 +1,6 @@
 // results.h5: the tables (their doubles, not their CSV text) and summary.json of a run in one HDF5 file, built in memory with
 // the core driver (no backing store) and returned as bytes, so that it is written like every
-// other result (io::AtomicOutputs: staged, renamed when complete).
+// other result (io::AtomicOutputs: the output directory committed as a whole).
 #include "scole/io/hdf5_results.hpp"
 
 #include <cmath>

@@ -1,14 +1,9 @@
 #include "scole/io/json.hpp"
 
-#include <unistd.h>
-
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
-#include <filesystem>
-#include <fstream>
 
 #include "scole/core/error.hpp"
 
@@ -279,49 +274,6 @@ std::string Json::Dump(int indent) const {
   DumpTo(s, indent, 0);
   s += '\n';
   return s;
-}
-
-void AtomicOutputs::Add(const std::string& name, std::string content) {
-  files_.emplace_back(name, std::move(content));
-}
-
-namespace {
-/// A fresh name for a staging directory (unique per process and commit: sweeps commit from
-/// several threads at once).
-std::string StagingName() {
-  static std::atomic<unsigned> counter{0};
-  return ".staging-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-}
-}  // namespace
-
-void AtomicOutputs::Commit() const {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(dir_, ec);
-  if (ec) throw InputError({dir_, 0, 0}, "-o", "cannot create the output directory: " + ec.message());
-  // Every file is written into a staging directory inside DIR (same file system, so renames
-  // are atomic), checked, then renamed into place; a failure removes the staging directory.
-  const fs::path staging = fs::path(dir_) / StagingName();
-  fs::create_directory(staging, ec);
-  if (ec) throw InputError({dir_, 0, 0}, "-o", "cannot write in the output directory: " + ec.message());
-  auto fail = [&](const fs::path& at, const std::string& message) {
-    fs::remove_all(staging, ec);
-    throw InputError({at.string(), 0, 0}, "-o", message);
-  };
-  for (const auto& [name, content] : files_) {
-    std::ofstream out(staging / name, std::ios::binary);
-    out << content;
-    out.close();
-    if (!out) fail(fs::path(dir_) / name, "cannot write the output file");
-  }
-  // Check every target before renaming any, so that a failure leaves nothing new behind.
-  for (const auto& [name, content] : files_)
-    if (fs::is_directory(fs::path(dir_) / name, ec)) fail(fs::path(dir_) / name, "the output name is taken by a directory");
-  for (const auto& [name, content] : files_) {
-    fs::rename(staging / name, fs::path(dir_) / name, ec);
-    if (ec) fail(fs::path(dir_) / name, "cannot rename the output into place: " + ec.message());
-  }
-  fs::remove_all(staging, ec);
 }
 
 }  // namespace scole::io

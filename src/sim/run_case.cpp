@@ -3,13 +3,14 @@
 
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 
 #include "scole/core/error.hpp"
 #include "scole/io/config_node.hpp"
 #include "scole/io/csv.hpp"
 #include "scole/io/hdf5_results.hpp"
+#include "scole/io/atomic_outputs.hpp"
 #include "scole/io/json.hpp"
+#include "scole/io/sha256.hpp"
 #include "scole/sim/modal_job.hpp"
 
 namespace scole::sim {
@@ -113,14 +114,21 @@ io::Json NumericalErrorJson(const NumericalError& e) {
   return j;
 }
 
-/// Writes DIR/error.json (and config.yaml for a sweep case); a directory that cannot take it
-/// is added to the message.
+/// Writes DIR/error.json (and config.yaml for a sweep case) as DIR's whole new content, the
+/// files of an earlier successful result kept beside it (a sweep case's finished result is
+/// left as it is, with no error.json); a directory that cannot take it is added to the message.
 void WriteError(const RunRequest& q, io::Json error, const std::string& config_text, std::string& message) {
   if (q.out_dir.empty()) return;
+  if (q.failure_keeps_results) {
+    const auto m = io::VerifiedManifest(q.out_dir, false);
+    if (m && m->Find("status") && m->Find("status")->Text() == "ok") return;
+  }
   error["config"] = q.config;
   io::AtomicOutputs out(q.out_dir);
+  out.SetStatus(error.Find("status")->Text());
   out.Add("error.json", error.Dump());
   if (q.write_config && !config_text.empty()) out.Add("config.yaml", config_text);
+  out.KeepEarlierResult();
   try {
     out.Commit();
   } catch (const InputError& e) {
@@ -128,7 +136,44 @@ void WriteError(const RunRequest& q, io::Json error, const std::string& config_t
   }
 }
 
+/// One input file's entry in the manifest (`inputs.files`), its digest appended to `all`.
+void AddInput(io::Json& files, std::string& all, const std::string& what, const std::string& path) {
+  if (path.empty()) return;
+  const auto d = io::Sha256OfFile(path);
+  io::Json f = io::Json::Object();
+  f["role"] = what;
+  f["path"] = path;
+  f["size"] = d ? static_cast<double>(d->size) : -1.0;
+  f["sha256"] = d ? d->sha256 : std::string("unreadable");
+  all += what + '\0' + path + '\0' + (d ? d->sha256 : std::string("unreadable")) + '\n';
+  files.Push(std::move(f));
+}
+
 }  // namespace
+
+InputsDigest DigestInputs(const Scenario& s, const std::string& config_text) {
+  InputsDigest d;
+  d.files = io::Json::Array();
+  std::string all = std::string("scenario") + '\0' + io::Sha256Hex(config_text) + '\n';
+  AddInput(d.files, all, "scenario", s.file);
+  AddInput(d.files, all, "model", s.model_file);
+  if (!s.resolved_model.empty()) all += std::string("resolved model") + '\0' + io::Sha256Hex(s.resolved_model) + '\n';
+  AddInput(d.files, all, "urdf", s.model.rigid_parts_urdf);
+  for (const auto& mesh : s.model.visual_meshes) AddInput(d.files, all, "mesh", mesh.file);
+  AddInput(d.files, all, "reference", s.reference_file);
+  d.sha256 = io::Sha256Hex(all);
+  return d;
+}
+
+InputsDigest CaseInputs(const std::string& config, const std::vector<io::ConfigOverride>& overrides,
+                        BuildCache* cache) {
+  try {
+    const Scenario s = LoadScenario(config, overrides, cache);
+    return DigestInputs(s, PrintScenario(s));
+  } catch (const InputError&) {
+    return {};
+  }
+}
 
 RunOutcome RunCase(const RunRequest& q) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -139,6 +184,7 @@ RunOutcome RunCase(const RunRequest& q) {
     return o;
   };
   try {
+    if (!q.out_dir.empty()) io::CheckOutputDir(q.out_dir);  // before any work (key "-o")
     const Scenario scenario = LoadScenario(q.config, q.overrides, q.cache);
     o.config_text = PrintScenario(scenario);
     JobOutput job = RunJob(scenario, q.progress, q.stop, q.cache);
@@ -153,9 +199,9 @@ RunOutcome RunCase(const RunRequest& q) {
       if (q.write_config) out.Add("config.yaml", o.config_text);
       // With model overrides the resolved model, which config.yaml names (PrintScenario).
       if (!scenario.resolved_model.empty()) out.Add("model.yaml", scenario.resolved_model);
-      out.Commit();
-      std::error_code ec;
-      std::filesystem::remove(std::filesystem::path(q.out_dir) / "error.json", ec);
+      InputsDigest inputs = DigestInputs(scenario, o.config_text);
+      out.SetInputs(std::move(inputs.sha256), std::move(inputs.files));
+      out.Commit();  // DIR's whole new content: an earlier run's files and error.json are gone
     }
     o.summary = std::move(job.summary);
     o.report = std::move(job.report);

@@ -8,6 +8,8 @@
 // pictures run in parallel and only their PLplot figures take turns (docs/config.md, "Sweeps").
 #include "scole/sweep/sweep_runner.hpp"
 
+#include "scole/io/atomic_outputs.hpp"
+
 
 #include <algorithm>
 #include <cstdio>
@@ -45,20 +47,40 @@ std::vector<std::string> ReportValues(const io::Json& summary, const std::vector
   return v;
 }
 
-/// --resume: the case finished before with the same resolved config (and wrote results.h5 if
-/// this run asks for it).
-std::optional<io::Json> FinishedSummary(const fs::path& dir, const std::string& config_text, bool hdf5) {
-  std::error_code ec;
-  if (config_text.empty() || (hdf5 && !fs::exists(dir / "results.h5", ec))) return std::nullopt;
-  const auto config = ReadFile(dir / "config.yaml");
-  if (!config || *config != config_text) return std::nullopt;
-  const auto text = ReadFile(dir / "summary.json");
-  if (!text) return std::nullopt;
-  try {
-    return io::Json::Parse(*text, (dir / "summary.json").string());
-  } catch (const InputError&) {
-    return std::nullopt;  // not a summary this program wrote: run the case again
+/// DIR holds a finished case: a complete result directory (io::VerifiedManifest: its manifest's
+/// files there with their sizes, nothing else) whose run succeeded.
+bool Finished(const fs::path& dir) {
+  const auto m = io::VerifiedManifest(dir.string(), false);
+  return m && m->Find("status") && m->Find("status")->Text() == "ok";
+}
+
+/// --resume: the case finished before and is verified now: every file its manifest lists has
+/// its size and SHA-256, nothing else is there, the run's inputs digest (the resolved scenario
+/// and every input file's content, sim::DigestInputs) equals the case's now, summary.json
+/// parses as a summary (and results.h5 is there if this run asks for it). `why` says what
+/// failed.
+std::optional<io::Json> FinishedSummary(const fs::path& dir, const std::string& inputs_sha256, bool hdf5,
+                                        std::string* why) {
+  const auto m = io::VerifiedManifest(dir.string(), true, why);
+  if (!m) return std::nullopt;
+  const io::Json* status = m->Find("status");
+  const io::Json* inputs = m->Find("inputs.sha256");
+  if (!status || status->Text() != "ok" || inputs_sha256.empty() || !inputs || inputs->Text() != inputs_sha256) {
+    *why = "its inputs changed (or it failed)";
+    return std::nullopt;
   }
+  if (hdf5 && !fs::exists(dir / "results.h5")) {
+    *why = "no results.h5";
+    return std::nullopt;
+  }
+  const auto text = ReadFile(dir / "summary.json");
+  try {
+    io::Json summary = io::Json::Parse(text.value_or(""), (dir / "summary.json").string());
+    if (summary.Find("units")) return summary;
+  } catch (const InputError&) {
+  }
+  *why = "summary.json is not a summary";  // not one this program wrote: run the case again
+  return std::nullopt;
 }
 
 /// summary.json's `warnings`, joined by "; " (a table cell).
@@ -117,36 +139,22 @@ struct Runner {
     q.hdf5 = options.hdf5;
     q.stop = options.stop;
     q.cache = &cache;
-    std::error_code ec;
-    const bool finished = fs::exists(dir / "summary.json", ec);
+    const bool finished = Finished(dir);
     if (finished && options.resume) {
-      if (const auto summary =
-              FinishedSummary(dir, sim::CaseConfigText(spec.base, q.overrides, &cache), options.hdf5)) {
+      std::string why;
+      const sim::InputsDigest now = sim::CaseInputs(spec.base, q.overrides, &cache);
+      if (const auto summary = FinishedSummary(dir, now.sha256, options.hdf5, &why)) {
         r.resumed = true;
         r.values = ReportValues(*summary, spec.report);
         r.warnings = Warnings(*summary);
         return r;
       }
     }
-    // Finished results are replaced only by a successful run: the case runs beside them (a
-    // hidden sibling, renamed into place on success) and a failure leaves them as they were.
-    std::string hidden = ".";  // appended, not "." + name (GCC 12's -Wrestrict false alarm)
-    hidden += CaseDirName(c.id);
-    hidden += ".rerun";
-    const fs::path target = finished ? fs::path(options.out_dir) / hidden : dir;
-    fs::remove_all(target, ec);  // a case directory holds one run's results, never two runs' mixed
-    q.out_dir = target.string();
+    // Finished results are replaced only by a successful run (the whole case directory at once,
+    // io::AtomicOutputs); a failure leaves them as they were, with no error.json over them.
+    q.out_dir = dir.string();
+    q.failure_keeps_results = true;
     sim::RunOutcome o = sim::RunCase(q);
-    if (finished && o.status == sim::RunStatus::kOk) {
-      fs::remove_all(dir, ec);
-      fs::rename(target, dir, ec);
-      if (ec) {
-        o.status = sim::RunStatus::kInputError;
-        o.message = "cannot move the case's results from " + target.string() + " to " + dir.string() + ": " + ec.message();
-      }
-    } else if (finished) {
-      fs::remove_all(target, ec);
-    }
     r.status = o.status;
     r.message = o.message;
     if (finished && o.status != sim::RunStatus::kOk && o.status != sim::RunStatus::kInterrupted)

@@ -229,6 +229,12 @@ else()
   message(STATUS "tests/cli: no MPI: cli_sweep_mpi is not built")
 endif()
 
+# Whole or not at all (issue 15): SIGKILL at each stage of the commit (SCOLE_SIM_FAULT), stale
+# staging, planted symlinks, bad -o, sweep --resume after each kind of damage.
+add_test(NAME cli_atomic_outputs
+         COMMAND ${cli_python} ${cli_dir}/check_atomic.py ${sim} ${cli_dir}/data ${cli_work}/atomic)
+set_tests_properties(cli_atomic_outputs PROPERTIES LABELS "cli;sweep" TIMEOUT 600)
+
 # Runs that never lose a result; --set KEY=null; the traps' warnings; neutral names (issue 14).
 add_test(NAME cli_robust
          COMMAND ${cli_python} ${cli_dir}/check_robust.py ${sim} ${PROJECT_SOURCE_DIR}/data/configs ${cli_dir}/data

@@ -29,8 +29,8 @@ def main(argv):
     if p.returncode != rc_expected:
         problems.append(f"exit code {p.returncode}, expected {rc_expected}")
     files = sorted(os.listdir(out)) if os.path.isdir(out) else []
-    if files != ["error.json"]:
-        problems.append(f"{out} holds {files}, expected only error.json")
+    if files != ["error.json", "manifest.json"]:  # manifest.json: docs/results.md, "Guarantees"
+        problems.append(f"{out} holds {files}, expected only error.json and manifest.json")
     else:
         with open(os.path.join(out, "error.json"), encoding="utf-8") as f:
             doc = json.load(f)

@@ -24,7 +24,7 @@ def main(argv):
         problems.append(f"exit code {p.returncode}")
     files = sorted(os.listdir(out)) if os.path.isdir(out) else []
     # scole-roll30.yaml is a free-space rotation: Fig. 7's force-distribution.csv comes too.
-    if files != ["force-distribution.csv", "history.csv", "results.h5", "summary.json"]:
+    if files != ["force-distribution.csv", "history.csv", "manifest.json", "results.h5", "summary.json"]:
         problems.append(f"{out} holds {files}")
     else:
         data = open(os.path.join(out, "results.h5"), "rb").read()

@@ -1,7 +1,8 @@
 # Runs scole-sim on one scenario that must be rejected, and checks that it fails cleanly:
 #   exit code 1; stderr "scole-sim: error: ..." containing the file's `# expect:` substring and a
 #   file:line location (`.yaml:<line>:`); nothing on stdout; the -o directory holds only
-#   error.json, status input_error (no result file).
+#   error.json (and its manifest.json, docs/results.md "Guarantees"), status input_error (no
+#   result file).
 # Usage: cmake -DSIM=<scole-sim> -DCONFIG=<scenario.yaml> -DWORK=<scratch dir> -P check_invalid.cmake
 cmake_minimum_required(VERSION 3.20)  # new policies: "@WORK@" stays literal (CMP0053)
 foreach(v SIM CONFIG WORK)
@@ -43,8 +44,9 @@ if(NOT out STREQUAL "")
   string(APPEND problems "\n  something was printed on stdout")
 endif()
 file(GLOB written RELATIVE "${out_dir}" "${out_dir}/*" "${out_dir}/.*")
-if(NOT written STREQUAL "error.json")
-  string(APPEND problems "\n  ${out_dir} holds '${written}', expected only error.json")
+list(SORT written)
+if(NOT written STREQUAL "error.json;manifest.json")
+  string(APPEND problems "\n  ${out_dir} holds '${written}', expected only error.json and manifest.json")
 else()
   file(READ "${out_dir}/error.json" error_json)
   if(NOT error_json MATCHES "\"status\": \"input_error\"")

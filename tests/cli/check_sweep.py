@@ -47,7 +47,8 @@ def mtimes(out, rows):
 def check_case_dirs(out, rows, problems):
     for r in rows:
         files = sorted(os.listdir(os.path.join(out, r["case"])))
-        want = ["config.yaml", "history.csv", "summary.json"] if r["status"] == "ok" else ["config.yaml", "error.json"]
+        want = ["config.yaml", "history.csv", "manifest.json", "summary.json"] if r["status"] == "ok" \
+            else ["config.yaml", "error.json", "manifest.json"]
         if r["status"] == "ok" and "force-distribution.csv" in files:  # a free-space rotation (Fig. 7)
             want = sorted(want + ["force-distribution.csv"])
         if files != want:

@@ -59,6 +59,9 @@ def digest_tree(root, repo, work):
                 data = f.read()
             if name.endswith(".h5"):
                 continue  # HDF5 carries creation metadata; its doubles are tested in tests/cli
+            if name == "manifest.json":
+                continue  # the SHA-256 of the other files (summary.json's timings) and of the inputs (their
+                # absolute paths): it differs between runs; tests/cli/check_atomic.py verifies it
             if name.endswith(TEXT_SUFFIXES):
                 data = normalise(data, repo, work)
                 if name == "sweep.csv":

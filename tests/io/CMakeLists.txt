@@ -4,6 +4,7 @@
 scole_test(io_model_file_test model_file_test.cpp)
 scole_test(io_input_error_test input_error_test.cpp)
 scole_test(io_json_test json_test.cpp)
+scole_test(io_atomic_outputs_test atomic_outputs_test.cpp)
 scole_test(io_urdf_test urdf_test.cpp)
 if(SCOLE_HAVE_HDF5)
   scole_test(io_hdf5_test hdf5_test.cpp)

@@ -1,10 +1,6 @@
-// io::Json (the summary.json writer) and io::AtomicOutputs (all results files or none).
+// io::Json (the summary.json writer). io::AtomicOutputs: atomic_outputs_test.cpp.
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <limits>
-#include <set>
-#include <sstream>
 #include <string>
 
 #include "io_test_util.hpp"
@@ -13,8 +9,6 @@
 
 namespace scole::io {
 namespace {
-
-namespace fs = std::filesystem;
 
 TEST(io_Json, ScalarsAndEmptyContainers) {
   EXPECT_EQ(Json().Dump(), "null\n");
@@ -116,79 +110,6 @@ TEST(io_Json, NumbersKeepTenSignificantDigits) {
   EXPECT_EQ(Json(23.88400001).Dump(), "23.88400001\n");
   EXPECT_EQ(Json(1.0 / 3.0).Dump(), "0.3333333333\n");
   EXPECT_EQ(Json(1e300).Dump(), "1e+300\n");
-}
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::set<std::string> Listing(const fs::path& dir) {
-  std::set<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
-  return names;
-}
-
-class io_AtomicOutputs : public test::ScratchDir {};
-
-TEST_F(io_AtomicOutputs, NothingAppearsBeforeCommit) {
-  const fs::path out = dir_ / "results" / "run1";
-  AtomicOutputs files(out.string());
-  files.Add("summary.json", "{}\n");
-  files.Add("modes.csv", "mode\n1\n");
-  EXPECT_FALSE(fs::exists(out));
-  EXPECT_FALSE(fs::exists(dir_ / "results"));
-  EXPECT_TRUE(Listing(dir_).empty());
-
-  files.Commit();
-  EXPECT_EQ(Listing(out), (std::set<std::string>{"summary.json", "modes.csv"}));  // no temporaries
-  EXPECT_EQ(ReadFile(out / "summary.json"), "{}\n");
-  EXPECT_EQ(ReadFile(out / "modes.csv"), "mode\n1\n");
-}
-
-TEST_F(io_AtomicOutputs, ReplacesOlderFilesWhole) {
-  const fs::path out = dir_ / "out";
-  fs::create_directories(out);
-  std::ofstream(out / "summary.json") << "old and much longer than the new content\n";
-  std::ofstream(out / "keep.txt") << "untouched\n";
-  AtomicOutputs files(out.string());
-  files.Add("summary.json", "new\n");
-  EXPECT_EQ(ReadFile(out / "summary.json"), "old and much longer than the new content\n");
-  files.Commit();
-  EXPECT_EQ(ReadFile(out / "summary.json"), "new\n");
-  EXPECT_EQ(ReadFile(out / "keep.txt"), "untouched\n");
-  EXPECT_EQ(Listing(out), (std::set<std::string>{"summary.json", "keep.txt"}));
-}
-
-TEST_F(io_AtomicOutputs, BinaryContentIsWrittenExactly) {
-  const std::string content("a\r\nb\0c", 6);
-  AtomicOutputs files((dir_ / "o").string());
-  files.Add("data.bin", content);
-  files.Commit();
-  EXPECT_EQ(ReadFile(dir_ / "o" / "data.bin"), content);
-}
-
-TEST_F(io_AtomicOutputs, UnwritableDirectoryIsAnInputErrorAndWritesNothing) {
-  std::ofstream(dir_ / "plain-file") << "x\n";
-  AtomicOutputs files((dir_ / "plain-file" / "out").string());
-  files.Add("summary.json", "{}\n");
-  EXPECT_THROW(files.Commit(), InputError);
-  EXPECT_EQ(Listing(dir_), (std::set<std::string>{"plain-file"}));
-  EXPECT_EQ(ReadFile(dir_ / "plain-file"), "x\n");
-}
-
-// A target name taken by a directory: Commit() must fail as bad input (exit 1) before it
-// renames anything, and leave no temporary file behind.
-TEST_F(io_AtomicOutputs, RenameFailureIsAnInputErrorAndAllOrNothing) {
-  const fs::path out = dir_ / "out";
-  fs::create_directories(out / "modes.csv");  // a directory where a results file should go
-  AtomicOutputs files(out.string());
-  files.Add("summary.json", "{}\n");
-  files.Add("modes.csv", "mode\n");
-  EXPECT_THROW(files.Commit(), InputError);
-  EXPECT_EQ(Listing(out), (std::set<std::string>{"modes.csv"}));  // no summary.json, no temporaries
 }
 
 // Parse reads back what Dump writes (the sweep's --resume reads summary.json so), Find walks

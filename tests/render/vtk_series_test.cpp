@@ -7,7 +7,7 @@
 
 #include "render_test_util.hpp"
 #include "scole/core/error.hpp"
-#include "scole/io/json.hpp"
+#include "scole/io/atomic_outputs.hpp"
 #include "scole/render/vtk_series.hpp"
 #include "xml_check.hpp"
 

@@ -55,21 +55,6 @@ class Json {
   std::vector<std::pair<std::string, Json>> members_;
 };
 
-/// Writes files so that a reader never sees half of one: all are written into a staging
-/// directory inside the target (DIR/.staging-<pid>-<n>/) and renamed into place by Commit()
-/// once every one is complete; the staging directory is then removed. Nothing is written
-/// before Commit().
-class AtomicOutputs {
- public:
-  explicit AtomicOutputs(std::string dir) : dir_(std::move(dir)) {}
-  void Add(const std::string& name, std::string content);
-  /// Creates the directory if needed, writes every file, renames them into place.
-  /// Throws InputError if the directory cannot be written.
-  void Commit() const;
-
- private:
-  std::string dir_;
-  std::vector<std::pair<std::string, std::string>> files_;
-};
+// io::AtomicOutputs (a run's output directory committed whole): io/atomic_outputs.hpp.
 
 }  // namespace scole::io

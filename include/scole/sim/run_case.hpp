@@ -38,6 +38,9 @@ struct RunRequest {
   const std::atomic<int>* stop = nullptr;
   /// The process's BuildCache (sweeps: one per process, shared by its threads), or null.
   BuildCache* cache = nullptr;
+  /// A failure leaves a finished result in DIR as it is, without error.json (sweep cases);
+  /// otherwise error.json is committed with the earlier result's files kept beside it.
+  bool failure_keeps_results = false;
 };
 
 struct RunOutcome {
@@ -54,11 +57,27 @@ struct RunOutcome {
   double wall_time = 0;      ///< [s], the whole case
 };
 
-/// Runs the request. With out_dir: on success DIR/summary.json and modes.csv or history.csv
-/// (and the job's other files; a stale error.json is removed); on failure DIR/error.json
-/// (docs/results.md) and nothing else new; interrupted: nothing. Every file goes through a
-/// staging directory and is renamed into place when all are written (io::AtomicOutputs).
+/// Runs the request. With out_dir: first checks that DIR can be committed (io::CheckOutputDir:
+/// an InputError with key "-o", no error.json); on success DIR holds exactly summary.json and
+/// modes.csv or history.csv, the job's other files and manifest.json; on failure
+/// DIR/error.json (docs/results.md) and nothing else new; interrupted: nothing. DIR is
+/// committed as a whole (io::AtomicOutputs: one staging directory exchanged with DIR).
 RunOutcome RunCase(const RunRequest& request);
+
+/// The digest of a run's resolved inputs (manifest.json `inputs`): SHA-256 over the resolved
+/// scenario text (PrintScenario) and the content of every file the run reads: the scenario,
+/// the model file (and with model overrides the resolved model), its URDF and visual meshes,
+/// the reference file. `files` lists them ({"role", "path", "size", "sha256"}).
+struct InputsDigest {
+  std::string sha256;  ///< 64 hex digits; empty: the scenario does not load
+  io::Json files;      ///< the list of input files
+};
+InputsDigest DigestInputs(const Scenario& scenario, const std::string& config_text);
+
+/// DigestInputs of `config` with `overrides` as it loads now (sweep --resume); an empty
+/// sha256 when it does not load. Never throws InputError.
+InputsDigest CaseInputs(const std::string& config, const std::vector<io::ConfigOverride>& overrides,
+                        BuildCache* cache = nullptr);
 
 /// The resolved scenario text of `config` with `overrides`, or the merged YAML tree when it
 /// does not load (what RunCase writes as config.yaml). Never throws InputError.

@@ -167,8 +167,11 @@ struct SimulationConfig {
             Misplaced{true, "the number of modes of eigenvalues_at, which is not given",
                       "remove the key, or add eigenvalues_at"});
   }
-  /// Throws InputError (relative key) for counts and lists out of range.
+  /// Throws InputError (relative key) for counts and lists out of range, and for two export
+  /// times whose files would have the same names (ExportTag).
   void Validate() const;
+  /// The file-name prefix of the matrices exported at `t` [s]: "matrices-t<t, %.4f>-".
+  static std::string ExportTag(double t);
 
   /// The order limit that `solver.max_order: auto` means (docs/performance.md, "Solver
   /// defaults"; measured on the bundled configs): 2 for BDF on the first-order equations in

@@ -599,7 +599,7 @@ std::vector<PlotData::ProbeFigure> ProbeFigures(const RunRecord& record) {
 std::vector<NamedFile> MatrixFiles(const Plan& plan, const std::vector<MatrixSet>& sets) {
   std::vector<NamedFile> files;
   for (const MatrixSet& m : sets) {
-    const std::string tag = "matrices-t" + Fmt("%.4f", m.time) + "-";
+    const std::string tag = SimulationConfig::ExportTag(m.time);
     const std::string what =
         " of " + m.equations + " at t = " + Fmt("%.6g", m.time) + " s, " + plan.scenario->model.units.name;
     files.emplace_back(tag + "M.mtx", MatrixMarket(m.M, "M" + what));

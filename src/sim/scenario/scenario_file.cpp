@@ -51,6 +51,8 @@ int SimulationConfig::ResolvedMaxOrder(Equations equations, EnvironmentType envi
   return 0;
 }
 
+std::string SimulationConfig::ExportTag(double t) { return "matrices-t" + Fmt("%.4f", t) + "-"; }
+
 void SimulationConfig::Validate() const {
   auto range = [](const char* key, int v, int lo, int hi, const char* allowed) {
     if (v < lo || v > hi) throw InputError({}, key, "out of range", std::to_string(v), allowed);
@@ -62,6 +64,12 @@ void SimulationConfig::Validate() const {
   if (export_times.size() > 100)
     throw InputError({}, "export_matrices_at", "too many export times", std::to_string(export_times.size()),
                      "at most 100");
+  for (std::size_t i = 0; i < export_times.size(); ++i)  // each set's files need their own names
+    for (std::size_t j = 0; j < i; ++j)
+      if (ExportTag(export_times[i]) == ExportTag(export_times[j]))
+        throw InputError({}, "export_matrices_at", "two export times give the same file names (" +
+                         ExportTag(export_times[i]) + "*.mtx)", Fmt("%.17g", export_times[j]) + " and " +
+                         Fmt("%.17g", export_times[i]), "times that differ when printed to 0.0001 s");
   if (eigen_times.size() > 200)
     throw InputError({}, "eigenvalues_at", "too many times", std::to_string(eigen_times.size()), "at most 200");
   range("eigen_count", eigen_count, 1, 500, "1 to 500");
