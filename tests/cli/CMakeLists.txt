@@ -91,11 +91,14 @@ cli_args(two_configs RC 1 ARGS "${space_config}|${space_config}" STDERR "more th
 cli_args(config_file_missing RC 1 ARGS "@WORK@/no-such.yaml" STDERR "^scole-sim: error: .*no-such\\.yaml: cannot open file")
 cli_args(quiet RC 0 ARGS "${space_config}|--quiet" STDOUT "^$")
 # -o naming an existing file: a clean bad-input error, and the file is left alone.
-cli_args(output_is_a_file RC 1 ARGS "${space_config}|-o|@WORK@/taken/file" STDERR "cannot create the output directory"
+cli_args(output_is_a_file RC 1 ARGS "${space_config}|-o|@WORK@/taken/file" STDERR "the output path exists and is not a directory"
          TOUCH "@WORK@/taken/file" UNCHANGED "@WORK@/taken")
-# A failing run leaves the files of an earlier run as they were and adds error.json.
-cli_args(failure_keeps_old_outputs RC 1 ARGS "${bad_config}|-o|@WORK@/out" STDERR "^scole-sim: error: "
-         TOUCH "@WORK@/out/summary.json" UNCHANGED "@WORK@/out" ALSO error.json)
+# A directory of someone's files (here a summary.json not written by scole-sim: no manifest) is
+# never replaced, even by error.json. That a failure keeps an earlier run's result beside
+# error.json: cli_atomic_outputs (check_atomic.py) and io_AtomicOutputs.
+cli_args(foreign_output_dir_refused RC 1 ARGS "${bad_config}|-o|@WORK@/out"
+         STDERR "^scole-sim: error: .*not a scole-sim result directory"
+         TOUCH "@WORK@/out/summary.json" UNCHANGED "@WORK@/out")
 
 # The validity guard: the paper's 180-degree roll with shuttle-only actuation leaves the
 # small-motion range (Sec. VIII).
