@@ -14,7 +14,7 @@
   - `-o ''`, `-o` naming a file, and `-o` naming a directory of someone's files: exit 1 before
     any work, nothing touched;
   - sweep --resume after each kind of damage (a garbage, an empty, a `{}` summary.json, a
-    deleted history.csv) reruns exactly the damaged cases; an edited model file under the same
+    deleted history.csv, one digit of summary.json changed) reruns exactly the damaged cases; an edited model file under the same
     path reruns every case that uses it; no temporary file is left beside sweep.csv.
 
 usage: check_atomic.py SCOLE_SIM CLI_DATA_DIR WORK
@@ -176,7 +176,9 @@ def check_bad_o(sim, config, work, problems):
 
 
 def mtimes(out, n):
-    return [os.stat(os.path.join(out, f"case-{i:04d}", "summary.json")).st_mtime_ns for i in range(n)]
+    """Each case's summary.json as (inode, mtime): a case run again has a new file."""
+    stats = [os.stat(os.path.join(out, f"case-{i:04d}", "summary.json")) for i in range(n)]
+    return [(st.st_ino, st.st_mtime_ns) for st in stats]
 
 
 def check_resume(sim, data, work, problems):
@@ -186,45 +188,51 @@ def check_resume(sim, data, work, problems):
     with open(os.path.join(work, "slew.yaml"), "w", encoding="utf-8") as f:
         f.write(base.replace("  plots: true", "  plots: false"))
     with open(os.path.join(work, "sweep.yaml"), "w", encoding="utf-8") as f:
-        f.write("base: slew.yaml\nparameters:\n  - {key: maneuver.max_moment, values: [1, 2, 3, 4, 5]}\n"
+        f.write("base: slew.yaml\nparameters:\n  - {key: maneuver.max_moment, values: [1, 2, 3, 4, 5, 6]}\n"
                 "report: [energy.final]\n")
     out = os.path.join(work, "sweep")
     sweep = [sim, "sweep", os.path.join(work, "sweep.yaml"), "-q", "-j", "2", "-o", out]
     run(sweep)
     with open(os.path.join(out, "sweep.csv"), encoding="utf-8") as f:
         rows = list(csv.DictReader(f))
-    if [r["status"] for r in rows] != ["ok"] * 5:
+    if [r["status"] for r in rows] != ["ok"] * 6:
         problems.append(f"sweep: {[r['status'] for r in rows]}")
-    before = mtimes(out, 5)
     summary = os.path.join(out, "case-0000", "summary.json")
     size = os.path.getsize(summary)
     with open(summary, "w", encoding="utf-8") as f:
-        f.write("#" * size)  # garbage of the same size: only the digest tells
+        f.write("#" * size)  # garbage of the same size
     open(os.path.join(out, "case-0001", "summary.json"), "w").close()
     with open(os.path.join(out, "case-0002", "summary.json"), "w", encoding="utf-8") as f:
         f.write("{}")
     os.remove(os.path.join(out, "case-0003", "history.csv"))
-    damaged = [0, 1, 2, 3]
+    summary = os.path.join(out, "case-0004", "summary.json")
+    with open(summary, encoding="utf-8") as f:
+        text = f.read()
+    digit = re.search(r"[0-9]", text).start()  # still a summary, the same size: only the digest tells
+    with open(summary, "w", encoding="utf-8") as f:
+        f.write(text[:digit] + ("1" if text[digit] == "0" else "0") + text[digit + 1:])
+    damaged = [0, 1, 2, 3, 4]
+    before = mtimes(out, 6)  # after the damage: a case run again has a newer summary.json
     run([*sweep, "--resume"])
-    after = mtimes(out, 5)
-    rerun = [i for i in range(5) if after[i] != before[i]]
+    after = mtimes(out, 6)
+    rerun = [i for i in range(6) if after[i] != before[i]]
     if rerun != damaged:
         problems.append(f"--resume after damage reran cases {rerun}, expected {damaged}")
-    for i in range(5):
+    for i in range(6):
         if isinstance(verify(os.path.join(out, f"case-{i:04d}")), str):
             problems.append(f"--resume: {verify(os.path.join(out, f'case-{i:04d}'))}")
     with open(os.path.join(out, "sweep.csv"), encoding="utf-8") as f:
         again = list(csv.DictReader(f))
     if [r["energy.final"] for r in again] != [r["energy.final"] for r in rows]:
         problems.append("--resume: the table's values changed")
-    before = mtimes(out, 5)
+    before = mtimes(out, 6)
     run([*sweep, "--resume"])
-    if mtimes(out, 5) != before:
+    if mtimes(out, 6) != before:
         problems.append("--resume with nothing damaged reran a case")
     with open(os.path.join(work, "model.yaml"), "a", encoding="utf-8") as f:
         f.write("# edited under the same path\n")
     run([*sweep, "--resume"])
-    if any(a == b for a, b in zip(mtimes(out, 5), before)):
+    if any(a == b for a, b in zip(mtimes(out, 6), before)):
         problems.append("--resume after an edit of the model file kept a case's results")
     left = [e for e in os.listdir(out) if e.startswith(".")]
     if left:
