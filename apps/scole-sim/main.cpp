@@ -234,6 +234,7 @@ int RunSweep(const std::vector<std::string>& args, int* argc, char*** argv) {
   try {
     spec = scole::sweep::LoadSweep(a.file);
     for (const auto& s : a.sets) spec.base_overrides.push_back(scole::io::ParseSetArgument(s));
+    scole::io::CheckWritableDirectory(a.out_dir);  // before any case runs
   } catch (const scole::InputError& e) {
     error = e.what();
   }

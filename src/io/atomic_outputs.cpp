@@ -474,6 +474,18 @@ void CheckOutputDir(const std::string& dir) {
   ::unlinkat(parent.get(), probe.c_str(), AT_REMOVEDIR);
 }
 
+void CheckWritableDirectory(const std::string& dir) {
+  const Target t = Resolve(dir);
+  const Fd parent = OpenParent(t);
+  if (::mkdirat(parent.get(), t.name.c_str(), 0777) != 0 && errno != EEXIST)
+    FailOut(t.Path(), "cannot create the output directory: " + Errno());
+  const Fd d = OpenDirAt(parent.get(), t.name);
+  if (!d.ok()) FailOut(t.Path(), "the output path is not a directory (or cannot be opened): " + Errno());
+  const std::string probe = FreshName(SiblingPrefix("probe", "staging"));
+  if (::mkdirat(d.get(), probe.c_str(), 0777) != 0) FailOut(t.Path(), "the output directory is not writable: " + Errno());
+  ::unlinkat(d.get(), probe.c_str(), AT_REMOVEDIR);
+}
+
 std::optional<Json> VerifiedManifest(const std::string& dir, bool digests, std::string* why) {
   const Fd d(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
   if (!d.ok()) {

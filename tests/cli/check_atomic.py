@@ -164,6 +164,9 @@ def check_bad_o(sim, config, work, problems):
     p = run([sim, config, "-q", "-o", plain], rc=1)
     if "not a directory" not in p.stderr or open(plain).read() != "x\n":
         problems.append(f"-o FILE: {p.stderr!r}")
+    p = run([sim, "sweep", os.path.join(os.path.dirname(config), "sweep-random.yaml"), "-q", "-o", plain], rc=1)
+    if "not a directory" not in p.stderr or open(plain).read() != "x\n":
+        problems.append(f"sweep -o FILE: {p.stderr!r}")
     mine = os.path.join(work, "home")
     os.makedirs(mine)
     with open(os.path.join(mine, "thesis.tex"), "w", encoding="utf-8") as f:

@@ -55,6 +55,10 @@ class AtomicOutputs {
 /// host beside DIR. Throws InputError (key "-o") naming the problem.
 void CheckOutputDir(const std::string& dir);
 
+/// Before a sweep: `dir` (a sweep's DIR, which holds case directories and sweep.csv) is or can
+/// be created as a directory and takes a new entry. Throws InputError (key "-o").
+void CheckWritableDirectory(const std::string& dir);
+
 /// DIR's manifest when DIR is a complete result directory: the manifest parses, and every
 /// file it lists exists as a regular file of that size (with `digests`, also of that SHA-256)
 /// and DIR holds nothing else. Otherwise nullopt, and `why` (if given) says what is wrong.
