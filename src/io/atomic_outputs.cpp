@@ -139,14 +139,27 @@ void RemoveTree(int at, const std::string& name, int depth = 0) {
   ::unlinkat(at, name.c_str(), AT_REMOVEDIR);
 }
 
-/// Removes our siblings of `name` in `parent` (staging directories, temporary files) whose
-/// process is gone: made on this host by a pid that no longer exists (kill(pid, 0): ESRCH), a
-/// directory or regular file owned by us, never a symlink.
+/// Where the host-pid-random tail of our hidden name `n` begins: after `prefix`, or with an
+/// empty prefix after the last ".staging-" or ".tmp-" of a name that begins with '.'; npos
+/// when `n` is not such a name.
+std::size_t TailStart(const std::string& n, const std::string& prefix) {
+  if (!prefix.empty()) return n.rfind(prefix, 0) == 0 ? prefix.size() : std::string::npos;
+  if (n.empty() || n[0] != '.') return std::string::npos;
+  for (const char* marker : {".staging-", ".tmp-"})
+    if (const std::size_t at = n.rfind(marker); at != std::string::npos && at > 0) return at + std::strlen(marker);
+  return std::string::npos;
+}
+
+/// Removes our hidden entries in `parent` that begin with `prefix` (any of ours when empty:
+/// staging directories, temporary files) whose process is gone: made on this host by a pid
+/// that no longer exists (kill(pid, 0): ESRCH), a directory or regular file owned by us,
+/// never a symlink.
 void CleanStale(int parent, const std::string& prefix) {
   const std::string host = HostTag();
   for (const std::string& n : Entries(parent)) {
-    if (n.rfind(prefix, 0) != 0) continue;
-    const std::string rest = n.substr(prefix.size());  // host-pid-random
+    const std::size_t tail = TailStart(n, prefix);
+    if (tail == std::string::npos) continue;
+    const std::string rest = n.substr(tail);  // host-pid-random
     const std::size_t a = rest.rfind('-');
     const std::size_t b = a == std::string::npos || a == 0 ? std::string::npos : rest.rfind('-', a - 1);
     if (b == std::string::npos || rest.substr(0, b) != host) continue;
@@ -420,7 +433,7 @@ void AtomicOutputs::Commit() const {
   CheckNames(files_);
   const Target t = Resolve(dir_);
   const Fd parent = OpenParent(t);
-  CleanStale(parent.get(), SiblingPrefix(t.name, "staging"));
+  if (clean_stale_) CleanStale(parent.get(), SiblingPrefix(t.name, "staging"));
   const Existing old = Inspect(parent.get(), t);
   auto [staging, sfd] = MakeStaging(parent.get(), t);
   try {
@@ -465,13 +478,18 @@ void AtomicOutputs::Commit() const {
   if (!swapped.empty()) RemoveOld(parent.get(), swapped, old, t);
 }
 
-void CheckOutputDir(const std::string& dir) {
+void CheckOutputDir(const std::string& dir, bool clean_stale) {
   const Target t = Resolve(dir);
   const Fd parent = OpenParent(t);
-  CleanStale(parent.get(), SiblingPrefix(t.name, "staging"));
+  if (clean_stale) CleanStale(parent.get(), SiblingPrefix(t.name, "staging"));
   Inspect(parent.get(), t);
   auto [probe, fd] = MakeStaging(parent.get(), t);  // the parent takes a staging directory
   ::unlinkat(parent.get(), probe.c_str(), AT_REMOVEDIR);
+}
+
+void RemoveStaleStaging(const std::string& dir) {
+  const Fd d(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
+  if (d.ok()) CleanStale(d.get(), "");
 }
 
 void CheckWritableDirectory(const std::string& dir) {

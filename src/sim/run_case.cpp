@@ -129,6 +129,7 @@ void WriteError(const RunRequest& q, io::Json error, const std::string& config_t
   out.Add("error.json", error.Dump());
   if (q.write_config && !config_text.empty()) out.Add("config.yaml", config_text);
   out.KeepEarlierResult();
+  if (q.stale_cleaned_by_caller) out.SkipStaleCleanup();
   try {
     out.Commit();
   } catch (const InputError& e) {
@@ -184,7 +185,7 @@ RunOutcome RunCase(const RunRequest& q) {
     return o;
   };
   try {
-    if (!q.out_dir.empty()) io::CheckOutputDir(q.out_dir);  // before any work (key "-o")
+    if (!q.out_dir.empty()) io::CheckOutputDir(q.out_dir, !q.stale_cleaned_by_caller);  // before any work ("-o")
     const Scenario scenario = LoadScenario(q.config, q.overrides, q.cache);
     o.config_text = PrintScenario(scenario);
     JobOutput job = RunJob(scenario, q.progress, q.stop, q.cache);
@@ -199,6 +200,7 @@ RunOutcome RunCase(const RunRequest& q) {
       if (q.write_config) out.Add("config.yaml", o.config_text);
       // With model overrides the resolved model, which config.yaml names (PrintScenario).
       if (!scenario.resolved_model.empty()) out.Add("model.yaml", scenario.resolved_model);
+      if (q.stale_cleaned_by_caller) out.SkipStaleCleanup();
       InputsDigest inputs = DigestInputs(scenario, o.config_text);
       out.SetInputs(std::move(inputs.sha256), std::move(inputs.files));
       out.Commit();  // DIR's whole new content: an earlier run's files and error.json are gone

@@ -154,6 +154,7 @@ struct Runner {
     // io::AtomicOutputs); a failure leaves them as they were, with no error.json over them.
     q.out_dir = dir.string();
     q.failure_keeps_results = true;
+    q.stale_cleaned_by_caller = true;  // RunSweepCases, once for DIR
     sim::RunOutcome o = sim::RunCase(q);
     r.status = o.status;
     r.message = o.message;
@@ -200,6 +201,9 @@ std::vector<CaseResult> RunSweepCases(const SweepSpec& spec, const SweepOptions&
     std::error_code ec;
     fs::remove(fs::path(options.out_dir) / "sweep.csv", ec);
   }
+  // The staging directories of this host's dead processes (a sweep killed while a case
+  // committed), once for every case directory (docs/results.md, "Guarantees").
+  io::RemoveStaleStaging(options.out_dir);
   const int n = static_cast<int>(spec.cases.size());
   std::vector<int> mine;  // the static share (positions), when there is no source
   if (!options.source) {

@@ -215,6 +215,12 @@ def check_resume(sim, data, work, problems):
     with open(summary, "w", encoding="utf-8") as f:
         f.write(text[:digit] + ("1" if text[digit] == "0" else "0") + text[digit + 1:])
     damaged = [0, 1, 2, 3, 4]
+    child = subprocess.Popen(["true"])
+    child.wait()  # a sweep killed while case-0005 committed: its staging directory is left
+    stale = os.path.join(out, f".case-0005.staging-{host_tag()}-{child.pid}-00000000000000cc")
+    os.makedirs(stale)
+    with open(os.path.join(stale, "summary.json"), "w", encoding="utf-8") as f:
+        f.write("half")
     before = mtimes(out, 6)  # after the damage: a case run again has a newer summary.json
     run([*sweep, "--resume"])
     after = mtimes(out, 6)
@@ -237,7 +243,7 @@ def check_resume(sim, data, work, problems):
     run([*sweep, "--resume"])
     if any(a == b for a, b in zip(mtimes(out, 6), before)):
         problems.append("--resume after an edit of the model file kept a case's results")
-    left = [e for e in os.listdir(out) if e.startswith(".")]
+    left = [e for e in os.listdir(out) if e.startswith(".")]  # the stale one removed too
     if left:
         problems.append(f"sweep: temporaries left in {out}: {left}")
 

@@ -36,6 +36,9 @@ class AtomicOutputs {
   /// `files`, verified by size) are kept beside the new ones (hard links, else copies) and
   /// listed under the manifest's `earlier`.
   void KeepEarlierResult() { keep_earlier_ = true; }
+  /// Leaves stale staging directories beside DIR to the caller (a sweep removes those of its
+  /// whole DIR once, RemoveStaleStaging, instead of listing DIR at every case's commit).
+  void SkipStaleCleanup() { clean_stale_ = false; }
   /// Writes every file and the manifest into a staging directory beside DIR, fsyncs them and
   /// swaps it with DIR (created when absent), then removes the old tree (only the files its
   /// manifest lists). Before touching DIR: duplicate or malformed names throw InputError (key
@@ -46,14 +49,19 @@ class AtomicOutputs {
  private:
   std::string dir_, status_ = "ok", inputs_digest_;
   Json inputs_files_ = Json::Array();
-  bool keep_earlier_ = false;
+  bool keep_earlier_ = false, clean_stale_ = true;
   std::vector<std::pair<std::string, std::string>> files_;
 };
 
 /// Before a run: DIR can be committed (its parent is created and writable, DIR is absent,
 /// empty or a result directory). Removes stale staging directories of dead processes of this
-/// host beside DIR. Throws InputError (key "-o") naming the problem.
-void CheckOutputDir(const std::string& dir);
+/// host beside DIR (unless `clean_stale` is false). Throws InputError (key "-o") naming the
+/// problem.
+void CheckOutputDir(const std::string& dir, bool clean_stale = true);
+
+/// Removes every stale staging directory and temporary file of ours in `dir` (as Commit does
+/// beside its DIR): once per sweep, for all its case directories.
+void RemoveStaleStaging(const std::string& dir);
 
 /// Before a sweep: `dir` (a sweep's DIR, which holds case directories and sweep.csv) is or can
 /// be created as a directory and takes a new entry. Throws InputError (key "-o").

@@ -41,6 +41,9 @@ struct RunRequest {
   /// A failure leaves a finished result in DIR as it is, without error.json (sweep cases);
   /// otherwise error.json is committed with the earlier result's files kept beside it.
   bool failure_keeps_results = false;
+  /// Stale staging directories beside DIR are removed by the caller (sweeps: once, with
+  /// io::RemoveStaleStaging), not at every commit.
+  bool stale_cleaned_by_caller = false;
 };
 
 struct RunOutcome {
