@@ -5,10 +5,10 @@
 #include <cmath>
 
 #include "scole/core/error.hpp"
+#include "scole/io/atomic_outputs.hpp"
 #include "scole/io/config_node.hpp"
 #include "scole/io/csv.hpp"
 #include "scole/io/hdf5_results.hpp"
-#include "scole/io/atomic_outputs.hpp"
 #include "scole/io/json.hpp"
 #include "scole/io/sha256.hpp"
 #include "scole/sim/modal_job.hpp"

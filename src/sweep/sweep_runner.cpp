@@ -8,9 +8,6 @@
 // pictures run in parallel and only their PLplot figures take turns (docs/config.md, "Sweeps").
 #include "scole/sweep/sweep_runner.hpp"
 
-#include "scole/io/atomic_outputs.hpp"
-
-
 #include <algorithm>
 #include <cstdio>
 #include <exception>
@@ -21,6 +18,8 @@
 #include <random>
 #include <sstream>
 #include <thread>
+
+#include "scole/io/atomic_outputs.hpp"
 
 namespace scole::sweep {
 
@@ -66,7 +65,7 @@ std::optional<io::Json> FinishedSummary(const fs::path& dir, const std::string& 
   const io::Json* status = m->Find("status");
   const io::Json* inputs = m->Find("inputs.sha256");
   if (!status || status->Text() != "ok" || inputs_sha256.empty() || !inputs || inputs->Text() != inputs_sha256) {
-    *why = "its inputs changed (or it failed)";
+    *why = "it failed, or its inputs changed";
     return std::nullopt;
   }
   if (hdf5 && !fs::exists(dir / "results.h5")) {
