@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <new>
 #include <optional>
 #include <string>
 #include <vector>
@@ -263,6 +264,9 @@ int RunSweep(const std::vector<std::string>& args, int* argc, char*** argv) {
   std::vector<scole::sweep::CaseResult> mine;
   try {
     mine = scole::sweep::RunSweepCases(spec, options);
+  } catch (const std::bad_alloc&) {  // outside a case (each case reports its own: sim::RunCase)
+    std::cerr << "scole-sim: error (rank " << world->rank() << "): too large for this machine: memory ran out\n";
+    world->Abort(1);
   } catch (const std::exception& e) {
     std::cerr << "scole-sim: internal error (rank " << world->rank() << "): " << e.what() << "\n";
     world->Abort(3);
@@ -311,6 +315,9 @@ int main(int argc, char** argv) {
       }
     if (!args.empty() && args[0] == "sweep") return RunSweep({args.begin() + 1, args.end()}, &argc, &argv);
     return RunScenario(args);
+  } catch (const std::bad_alloc&) {  // outside a run (a run reports it itself: sim::RunCase)
+    std::cerr << "scole-sim: error: too large for this machine: memory ran out (allowed: smaller inputs or more memory)\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "scole-sim: internal error: " << e.what() << "\n";
     return 3;

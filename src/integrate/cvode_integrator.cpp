@@ -7,6 +7,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <cstdlib>
@@ -173,26 +174,60 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const CvodeOptions& options)
     : impl_(std::make_unique<Impl>(system, options)) {}
 CvodeIntegrator::~CvodeIntegrator() = default;
 
+namespace {
+// The tighter of two step bounds, 0 meaning none.
+double TighterStep(double a, double b) { return a > 0 && b > 0 ? std::min(a, b) : std::max(a, b); }
+}  // namespace
+
 IntegrationResult CvodeIntegrator::Integrate(double t0, const Vec& y0, const std::vector<double>& outputs,
-                                             const std::function<void(double, const Vec&)>& on_output) {
+                                             const std::function<void(double, const Vec&)>& on_output,
+                                             const StepBounds& bounds) {
   Impl& m = *impl_;
   Eigen::Map<Vec>(N_VGetArrayPointer(m.y), m.n) = y0;
   m.Check(CVodeReInit(m.mem, t0, m.y), "CVodeReInit");
   m.steps_setup = -1;  // the step counter restarts
   IntegrationResult r;
   r.last_good_time = t0;
+  if (outputs.empty()) return r;
+  const double t_end = outputs.back();
+  // The stop times: the breakpoints inside (t0, t_end), then t_end itself.
+  std::vector<double> stops;
+  for (double b : bounds.breakpoints)
+    if (b > t0 && b < t_end && (stops.empty() || b > stops.back())) stops.push_back(b);
+  stops.push_back(t_end);
+  std::size_t next_stop = 0;
+  double reached = t0;   // how far CVODE has integrated (a stop time, or past the last output)
+  double max_step = -1;  // the bound set now
+  auto fail = [&](int flag) {
+    r.ok = false;
+    r.flag = FlagName(flag);
+    r.message = m.last_message;
+    sunrealtype tcur = reached;
+    CVodeGetCurrentTime(m.mem, &tcur);
+    r.last_good_time = tcur;
+    return r;
+  };
+  // Sets the stop time and the step bound of the stretch from `reached` to the next stop.
+  auto enter_stretch = [&] {
+    while (stops[next_stop] <= reached && next_stop + 1 < stops.size()) ++next_stop;
+    const double h = TighterStep(m.options.max_step,
+                                 reached < bounds.forcing_end ? bounds.max_step_forced : bounds.max_step_free);
+    if (h != max_step) m.Check(CVodeSetMaxStep(m.mem, h), "CVodeSetMaxStep");
+    max_step = h;
+    m.Check(CVodeSetStopTime(m.mem, stops[next_stop]), "CVodeSetStopTime");
+  };
   Vec out(m.n);
   for (double tout : outputs) {
-    sunrealtype t = t0;
-    const int flag = CVode(m.mem, tout, m.y, &t, CV_NORMAL);
-    if (flag < 0) {
-      r.ok = false;
-      r.flag = FlagName(flag);
-      r.message = m.last_message;
+    sunrealtype t = reached;
+    for (;;) {
+      enter_stretch();
+      const double target = std::min(tout, stops[next_stop]);
+      const int flag = CVode(m.mem, target, m.y, &t, CV_NORMAL);
+      if (flag < 0) return fail(flag);
       sunrealtype tcur = t;
       CVodeGetCurrentTime(m.mem, &tcur);
-      r.last_good_time = tcur;
-      return r;
+      reached = flag == CV_TSTOP_RETURN ? stops[next_stop] : std::max(reached, static_cast<double>(tcur));
+      if (target >= tout) break;
     }
     r.last_good_time = t;
     out = Eigen::Map<const Vec>(N_VGetArrayPointer(m.y), m.n);

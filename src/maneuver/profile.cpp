@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "scole/core/error.hpp"
@@ -140,6 +141,24 @@ AxisState BangBang::Propagate(double t, double t1, double t2, double tf) const {
   return Phase(s, 0.0, t - tf, I_, lambda_);
 }
 
+std::vector<double> BangBang::breakpoints() const {
+  std::vector<double> b{t1_, t2_};
+  if (tf_ > t2_) b.push_back(tf_);
+  if (forcing_end() > tf_) b.push_back(forcing_end());
+  return b;
+}
+
+double BangBang::time_scale() const {
+  double s = t1_;  // the phases (an ideal actuator has no braking phase: t2 = t_f)
+  for (double phase : {t2_ - t1_, tf_ - t2_})
+    if (phase > 0) s = std::min(s, phase);
+  if (lambda_ > 0) s = std::min(s, 1 / lambda_);
+  if (Ts_ > 0) s = std::min(s, Ts_);
+  return s;
+}
+
+double BangBang::forcing_end() const { return Ts_ > 0 && lambda_ > 0 ? tf_ + kLagDecays / lambda_ : tf_; }
+
 AxisState BangBang::At(double t) const {
   AxisState s = Propagate(std::max(t, 0.0), t1_, t2_, tf_);
   if (t >= tf_ && Ts_ <= 0) {  // exactly at rest at the target: clear the Newton residue
@@ -152,6 +171,8 @@ AxisState BangBang::At(double t) const {
   s.moment *= sign_;
   return s;
 }
+
+double Cycloid::time_scale() const { return T_ / (2 * std::numbers::pi); }
 
 AxisState Cycloid::At(double t) const {
   AxisState s;
@@ -215,6 +236,19 @@ AxisState TableProfile::Spline(double t) const {
   return s;
 }
 
+std::vector<double> TableProfile::breakpoints() const {
+  std::vector<double> b;
+  for (double t : t_)
+    if (t > 0) b.push_back(t);
+  return b;
+}
+
+double TableProfile::time_scale() const {
+  double s = t_[1] - t_[0];
+  for (std::size_t i = 2; i < t_.size(); ++i) s = std::min(s, t_[i] - t_[i - 1]);
+  return s;
+}
+
 AxisState TableProfile::At(double t) const {
   if (t < t_.back()) return Spline(t);
   if (end_ == TableEnd::kRest) {
@@ -233,6 +267,8 @@ SpinUp::SpinUp(double inertia, double ramp_time, double final_rate) : I_(inertia
     throw InputError({}, "", "a spin-up needs ramp_time > 0 and a non-zero final_rate");
 }
 
+double SpinUp::time_scale() const { return T_ / (2 * std::numbers::pi); }
+
 AxisState SpinUp::At(double t) const {
   AxisState s;
   t = std::max(t, 0.0);
@@ -248,6 +284,8 @@ AxisState SpinUp::At(double t) const {
   s.moment = I_ * s.accel;
   return s;
 }
+
+double ConstantRate::time_scale() const { return std::numeric_limits<double>::infinity(); }
 
 AxisState ConstantRate::At(double t) const {
   AxisState s;

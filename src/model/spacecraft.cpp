@@ -340,7 +340,29 @@ struct Spacecraft::Assembly {
   }
 };
 
+long long EstimatedDofs(const ModelSpec& spec) {
+  long long nodes = static_cast<long long>(spec.points.size());
+  for (const MemberSpec& m : spec.members) nodes += static_cast<long long>(m.elements) * spec.refinement;
+  return 6 * nodes;
+}
+
 Spacecraft Spacecraft::Build(const ModelSpec& spec, const BuildOptions& opt) {
+  if (const long long dofs = EstimatedDofs(spec); dofs > kMaxModelDofs) {
+    // Said at the member with the most elements (its line), the refinement in the message.
+    const MemberSpec* big = spec.members.empty() ? nullptr : &spec.members.front();
+    for (const MemberSpec& m : spec.members)
+      if (m.elements > big->elements) big = &m;
+    if (!big) throw InputError(Where(spec), "points", "the model would have " + std::to_string(dofs) + " degrees of freedom",
+                               "", "at most " + std::to_string(kMaxModelDofs));
+    throw InputError(big->where, "members[" + std::to_string(big - spec.members.data()) + "].elements",
+                     "the model would have up to " + std::to_string(dofs) +
+                         " degrees of freedom (6 per point and per element: every member's elements x mesh.refinement " +
+                         std::to_string(spec.refinement) + ")",
+                     std::to_string(big->elements),
+                     "at most " + std::to_string(kMaxModelDofs) +
+                         " degrees of freedom (a larger model needs more memory and time than the sparse factorisations "
+                         "of its modes can have): fewer elements or a lower mesh.refinement");
+  }
   Spacecraft free = Assembly::Build(spec, nullptr);
   if (!opt.with_suspension) return free;
   if (!spec.suspension)

@@ -4,7 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <new>
+#include <string>
 
+#include "jobs/build_stage.hpp"
 #include "scole/core/error.hpp"
 #include "scole/io/config_node.hpp"
 #include "scole/io/csv.hpp"
@@ -175,6 +178,16 @@ RunOutcome RunCase(const RunRequest& q) {
     if (!e.flag().empty()) o.message += " [" + e.flag() + "]";
     WriteError(q, NumericalErrorJson(e), o.config_text, o.message);
     return finish(RunStatus::kNumericalFailure);
+  } catch (const std::bad_alloc&) {
+    // Input too large for this machine (the stack is unwound: what was built is freed). The
+    // stage is the innermost one that was running (jobs/build_stage.hpp).
+    const std::string stage = jobs::BuildStage::TakeFailed();
+    const InputError e({q.config}, "", "too large for this machine: memory ran out while " +
+                                           (stage.empty() ? std::string("reading the scenario or writing the results") : stage),
+                       "", "a smaller model, fewer output rows (a larger simulation.output_step) or more memory");
+    o.message = e.what();
+    WriteError(q, InputErrorJson(e), o.config_text, o.message);
+    return finish(RunStatus::kInputError);
   }
 }
 

@@ -122,6 +122,21 @@ if(cli_python)
            COMMAND ${cli_python} ${cli_dir}/check_loads.py ${sim} ${PROJECT_SOURCE_DIR}/data/configs/hub-slew45.yaml
                    ${cli_work}/member_loads)
   set_tests_properties(cli_member_loads PROPERTIES LABELS "cli" TIMEOUT 1200)  # 14 s; 300 s under ASan
+  # The solver never steps over the maneuver; run sizes refused before the run (issue 15)
+  add_test(NAME cli_step_bounds
+           COMMAND ${cli_python} ${cli_dir}/check_step_bounds.py ${sim} ${PROJECT_SOURCE_DIR}/data/configs
+                   ${cli_work}/step_bounds)
+  set_tests_properties(cli_step_bounds PROPERTIES LABELS "cli" TIMEOUT 1200)
+  # A model too large: refused before the build, or (memory limited) exit 1, never a signal (issue 15)
+  add_test(NAME cli_too_large
+           COMMAND ${cli_python} ${cli_dir}/check_too_large.py ${sim} ${PROJECT_SOURCE_DIR}/data/configs
+                   ${cli_work}/too_large)
+  set_tests_properties(cli_too_large PROPERTIES LABELS "cli" TIMEOUT 900 SKIP_RETURN_CODE 77)
+  # A scheme name with a comma, a quote and a line break: history.csv stays RFC 4180 (issue 15)
+  add_test(NAME cli_csv_names
+           COMMAND ${cli_python} ${cli_dir}/check_csv_names.py ${sim} ${PROJECT_SOURCE_DIR}/data/configs
+                   ${cli_work}/csv_names)
+  set_tests_properties(cli_csv_names PROPERTIES LABELS "cli" TIMEOUT 300)
 endif()
 
 # --- --set, --print-config, error.json, signals, sweeps (issue 5) -----------------------------

@@ -6,3 +6,5 @@ foreach(t vector dense)
   target_link_libraries(integrate_${t}_ops_test PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial
                         SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint)
 endforeach()
+# The step bounds (breakpoints as stop times, the step capped while a forcing acts).
+scole_test(integrate_step_bounds_test step_bounds_test.cpp)

@@ -239,3 +239,51 @@ TEST(BangBang, TranslationIsTheSameProfileInForceAndMass) {
 }
 
 }  // namespace scole::maneuver
+
+namespace scole::maneuver {
+namespace {
+
+// The time scales an integrator bounds its steps by (RotationProfile::time_scale,
+// breakpoints, forcing_end; issue 15: a coarse output step must not let it skip the maneuver).
+TEST(TimeScales, BangBangPhasesLagAndBreakpoints) {
+  const BangBang p(kIxx, 30 * std::numbers::pi / 180, 20.0, 10.0);
+  const auto b = p.breakpoints();
+  ASSERT_EQ(b.size(), 3u);
+  EXPECT_EQ(b[0], p.switch_times()[0]);
+  EXPECT_EQ(b[1], p.switch_times()[1]);
+  EXPECT_EQ(b[2], p.final_time());
+  // The shortest phase is the last, about ln 2 / lambda = 0.069 s (the moment at t2 is nearly
+  // -M_max: within 1e-6 s here), shorter than the lag 0.1 s.
+  EXPECT_EQ(p.time_scale(), p.final_time() - p.switch_times()[1]);
+  EXPECT_NEAR(p.time_scale(), std::log(2.0) / 10.0, 1e-6);
+  EXPECT_EQ(p.forcing_end(), p.final_time());
+  // An ideal actuator has no braking phase (t2 = t_f): the scale is a phase, never zero.
+  const BangBang ideal(kIxx, 1.0, 20.0, 0.0);
+  EXPECT_NEAR(ideal.time_scale(), ideal.final_time() / 2, 1e-12);
+  EXPECT_EQ(ideal.breakpoints().size(), 2u);
+}
+
+TEST(TimeScales, SampledSwitchingDecaysBeforeTheForcingEnds) {
+  const BangBang p(kIxx, 30 * std::numbers::pi / 180, 20.0, 10.0, 0.05);
+  EXPECT_LE(p.time_scale(), 0.05);
+  EXPECT_NEAR(p.forcing_end(), p.final_time() + BangBang::kLagDecays / 10.0, 1e-12);
+  EXPECT_EQ(p.breakpoints().back(), p.forcing_end());
+  // At forcing_end the moment left at t_f has decayed to e^-20 of itself (2e-9): below any
+  // solver tolerance the runs use (rtol >= 1e-11 of a moment of order M_max).
+  EXPECT_LE(std::abs(p.At(p.forcing_end()).moment), 2.1e-9 * std::abs(p.At(p.final_time()).moment));
+}
+
+TEST(TimeScales, TableCycloidSpinUpConstantRate) {
+  const TableProfile t(kIxx, {0, 1, 1.25, 3}, {0, 0.1, 0.2, 0.5});
+  EXPECT_EQ(t.time_scale(), 0.25);
+  EXPECT_EQ(t.breakpoints(), (std::vector<double>{1, 1.25, 3}));
+  EXPECT_NEAR(Cycloid(kIxx, 1.0, 4.0).time_scale(), 4 / (2 * std::numbers::pi), 1e-15);
+  EXPECT_NEAR(SpinUp(kIxx, 15.0, 4.0).time_scale(), 15 / (2 * std::numbers::pi), 1e-15);
+  EXPECT_EQ(SpinUp(kIxx, 15.0, 4.0).forcing_end(), 15.0);
+  const ConstantRate c(2.0);
+  EXPECT_TRUE(std::isinf(c.time_scale()));
+  EXPECT_TRUE(c.breakpoints().empty());
+}
+
+}  // namespace
+}  // namespace scole::maneuver

@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "scole/core/enum_names.hpp"
 #include "scole/core/name_value.hpp"
@@ -65,6 +66,18 @@ struct IntegrationResult {
   double last_good_time = 0;
 };
 
+/// What the integrator must never step over (Integrate): the instants where a forcing input
+/// changes form (a bang-bang switch, a table knot, the end of the maneuver) and the longest
+/// step while the forcing acts. Without them CVODE's first step on a quiet start (zero forcing
+/// at t = 0) can jump over a whole maneuver; with them no step straddles a breakpoint (each
+/// is a CVodeSetStopTime) and none is longer than max_step_forced before forcing_end.
+struct StepBounds {
+  std::vector<double> breakpoints;  ///< ascending [s]; those after t0 are stop times
+  double forcing_end = 0;           ///< [s]; the forcing is constant (or zero) from here on
+  double max_step_forced = 0;       ///< CVodeSetMaxStep before forcing_end [s]; 0: no bound
+  double max_step_free = 0;         ///< ... from forcing_end on [s]; 0: no bound
+};
+
 class CvodeIntegrator {
  public:
   CvodeIntegrator(OdeSystem& system, const CvodeOptions& options);
@@ -73,9 +86,12 @@ class CvodeIntegrator {
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
   /// Integrates from (t0, y0) through each time in `outputs` (ascending, > t0), calling
-  /// `on_output(t, y)` at each. Stops at the first failure and says why.
+  /// `on_output(t, y)` at each, within `bounds` (never past the last output: it is a stop
+  /// time too; CvodeOptions::max_step, when set, bounds every step as well). Stops at the
+  /// first failure and says why.
   IntegrationResult Integrate(double t0, const Vec& y0, const std::vector<double>& outputs,
-                              const std::function<void(double, const Vec&)>& on_output);
+                              const std::function<void(double, const Vec&)>& on_output,
+                              const StepBounds& bounds = {});
   CvodeStats stats() const;
 
  private:

@@ -9,6 +9,12 @@
 namespace scole::io {
 
 /// The CSV text of `table` (lines end in '\n'; a row past a column's end has an empty cell).
+/// Header cells and labels are CsvField()s: a name with a comma, quote or line break (a
+/// scheme's, a sensor's) stays one cell.
 std::string CsvText(const Table& table);
+
+/// One CSV field, RFC 4180: as it is, or (when it holds a comma, a double quote, CR or LF)
+/// within double quotes, each double quote in it doubled.
+std::string CsvField(const std::string& text);
 
 }  // namespace scole::io

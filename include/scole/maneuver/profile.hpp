@@ -27,6 +27,15 @@ class RotationProfile {
   virtual bool ends_at_rest() const { return true; }
   /// Bang-bang: the command's switches.
   virtual std::vector<double> switch_times() const { return {}; }
+  /// The instants (ascending, > 0) where theta'' changes form: switches, table rows, the end
+  /// of a ramp or of the maneuver. An integrator stops at each (no step straddles one).
+  virtual std::vector<double> breakpoints() const { return {final_time()}; }
+  /// The shortest time over which theta'' changes appreciably while it changes [s]: a phase,
+  /// the actuator's lag 1/lambda, a sampling period, a table's row spacing, T / (2 pi) of a
+  /// harmonic ramp. An integrator's steps are bounded by a fraction of it until forcing_end().
+  virtual double time_scale() const = 0;
+  /// From when on theta'' no longer changes (zero, or a constant rate kept) [s].
+  virtual double forcing_end() const { return final_time(); }
 };
 
 /// Rest-to-rest minimum-time rotation by `angle` about one axis of inertia `inertia`, moment
@@ -47,6 +56,15 @@ class BangBang : public RotationProfile {
   AxisState At(double t) const override;
   double final_time() const override { return tf_; }
   std::vector<double> switch_times() const override { return {t1_, t2_}; }
+  /// t1, t2, t_f (and forcing_end() when the moment left at t_f decays through the actuator).
+  std::vector<double> breakpoints() const override;
+  /// The shortest of the three phases, 1/lambda and the sampling period.
+  double time_scale() const override;
+  /// t_f; with discrete-time switching and an actuator lag, t_f + kLagDecays / lambda (the
+  /// moment left at t_f decays as exp(-lambda (t - t_f)): e^-20 = 2e-9 of it is left).
+  double forcing_end() const override;
+  /// Lag constants after t_f that the moment left there takes to decay (forcing_end()).
+  static constexpr double kLagDecays = 20;
   /// The state at final_time() minus the target (angle, rate; zero for continuous switching).
   AxisState final_error() const;
   /// The rate the body keeps once the moment left at final_time() has decayed (zero for
@@ -66,6 +84,7 @@ class Cycloid : public RotationProfile {
   Cycloid(double inertia, double angle, double duration) : I_(inertia), angle_(angle), T_(duration) {}
   AxisState At(double t) const override;
   double final_time() const override { return T_; }
+  double time_scale() const override;  ///< T / (2 pi)
 
  private:
   double I_, angle_, T_;
@@ -90,6 +109,8 @@ class TableProfile : public RotationProfile {
   AxisState At(double t) const override;
   double final_time() const override { return t_.back(); }
   bool ends_at_rest() const override { return end_ == TableEnd::kRest; }
+  std::vector<double> breakpoints() const override;  ///< the rows' times after 0
+  double time_scale() const override;                ///< the shortest row spacing
 
  private:
   AxisState Spline(double t) const;  // on [t_0, t_n]
@@ -111,6 +132,7 @@ class SpinUp : public RotationProfile {
   AxisState At(double t) const override;
   double final_time() const override { return T_; }
   bool ends_at_rest() const override { return false; }
+  double time_scale() const override;  ///< T / (2 pi)
 
  private:
   double I_, T_, W_;
@@ -124,6 +146,8 @@ class ConstantRate : public RotationProfile {
   AxisState At(double t) const override;
   double final_time() const override { return 0; }
   bool ends_at_rest() const override { return false; }
+  std::vector<double> breakpoints() const override { return {}; }
+  double time_scale() const override;  ///< infinite: theta'' never changes
 
  private:
   double w_;

@@ -37,10 +37,19 @@ struct BuildOptions {
   double gravity = 0;            ///< |g| used to place B (laboratory) [length/s^2]
 };
 
+/// The largest model Spacecraft::Build makes, in degrees of freedom (6 per mesh node): the
+/// sparse factorisations of the modes, statics and integrals grow faster than the DOF count
+/// (docs/model-format.md, "Size limits": 24 000 DOFs took 2.4 GB and 200 s).
+inline constexpr long long kMaxModelDofs = 30000;
+/// An upper bound of the DOFs Build makes of `spec`, known before building: 6 per point and 6
+/// per element (every member's elements times the refinement), counted in 64 bits.
+long long EstimatedDofs(const ModelSpec& spec);
+
 class Spacecraft {
  public:
   /// Builds mesh, partition and matrices. Throws InputError for a disconnected or
-  /// under-constrained structure.
+  /// under-constrained structure, and (before building anything) for a model whose
+  /// EstimatedDofs exceed kMaxModelDofs.
   static Spacecraft Build(const ModelSpec& spec, const BuildOptions& options);
 
   const ModelSpec& spec() const { return spec_; }

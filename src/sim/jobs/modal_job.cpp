@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "build_stage.hpp"
 #include "record.hpp"
 #include "scole/core/format.hpp"
 #include "scole/math/skew.hpp"
@@ -315,6 +316,8 @@ std::vector<NamedFile> ModePictures(const Scenario& s, const model::Spacecraft& 
 }  // namespace
 
 ModalJobResult RunModalJob(const Scenario& s) {
+  const jobs::BuildStage stage("the modal analysis (mesh, matrices, modes: up to " + std::to_string(model::EstimatedDofs(s.model)) +
+                         " degrees of freedom)");
   const bool lab = s.environment.type == EnvironmentType::kLaboratory;
   model::BuildOptions bo;
   bo.with_suspension = lab;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <tuple>
 
+#include "scole/core/format.hpp"
 #include "scole/core/shortest_text.hpp"
 
 namespace scole::sim::jobs {
@@ -90,10 +91,37 @@ void PlanReference(const Scenario& s, const Built& built, Plan& p) {
   p.prescribed = ref.profile && m.ResolvedDrive() == maneuver::Drive::kPrescribed;
 }
 
-void PlanOutputs(const SimulationConfig& c, Plan& p) {
+// "1.2e+07": a count for a message.
+std::string CountText(double n) { return Fmt("%.3g", n); }
+
+void PlanOutputs(const Scenario& s, const SimulationConfig& c, Plan& p) {
   p.end_time = c.duration > 0 ? c.duration : p.maneuver_end + 2.0;
-  p.steps = std::max(1, static_cast<int>(std::round(p.end_time / c.output_step)));
+  if (const auto problem = OutputRowsProblem(p.end_time, c.output_step))
+    throw InputError({s.file}, "simulation.output_step", problem->message, ShortestText(c.output_step), problem->allowed);
+  const double rows = std::max(1.0, std::round(p.end_time / c.output_step));  // <= kMaxOutputRows
+  p.steps = static_cast<int>(rows);
+  p.output_times.reserve(static_cast<std::size_t>(p.steps));
   for (int i = 1; i <= p.steps; ++i) p.output_times.push_back(p.end_time * i / p.steps);
+}
+
+// The maneuver's breakpoints and time scale as the solver's step bounds (kForcedStepFraction).
+void PlanStepBounds(const Scenario& s, Plan& p) {
+  integrate::StepBounds& b = p.step_bounds;
+  b.max_step_free = p.end_time / p.steps;  // the free response: at most one output interval per step
+  const maneuver::RotationProfile* profile = p.reference.profile.get();
+  if (!profile) return;
+  b.breakpoints = profile->breakpoints();
+  b.forcing_end = profile->forcing_end();
+  const double scale = profile->time_scale();
+  if (!std::isfinite(scale)) return;  // theta'' never changes: nothing to resolve
+  b.max_step_forced = kForcedStepFraction * scale;
+  const double steps = std::min(b.forcing_end, p.end_time) / b.max_step_forced;
+  if (!(steps <= static_cast<double>(kMaxForcedSteps)))
+    throw InputError({s.file}, "maneuver",
+                     "its shortest time scale, " + ShortestText(scale) + " s, over its " +
+                         ShortestText(std::min(b.forcing_end, p.end_time)) + " s needs " + CountText(steps) +
+                         " solver steps (" + ShortestText(kForcedStepFraction) + " of the time scale each)",
+                     "", "at most " + CountText(kMaxForcedSteps) + " steps: a slower maneuver (time scale / duration)");
 }
 
 /// A duration that stops the run before its maneuver ends: every after-maneuver figure then
@@ -156,6 +184,58 @@ std::pair<double, int> AppendageSpan(const model::Spacecraft& sc) {
 
 }  // namespace
 
+std::vector<double> TabulationTimes(const Plan& p, int per_output) {
+  const std::size_t n = static_cast<std::size_t>(per_output) * static_cast<std::size_t>(p.steps);  // <= 4e7 (kMaxOutputRows)
+  const integrate::StepBounds& b = p.step_bounds;
+  const double h_uniform = p.end_time / static_cast<double>(n);
+  const double forced_end = std::min(b.forcing_end, p.end_time);
+  std::vector<double> t;
+  std::size_t i = 0;
+  if (b.max_step_forced > 0 && b.max_step_forced < h_uniform && forced_end > 0) {
+    // Finer than the output grid while the forcing acts (at most kMaxForcedSteps: PlanStepBounds).
+    const auto m = static_cast<std::size_t>(std::ceil(forced_end / b.max_step_forced));
+    for (std::size_t k = 0; k < m; ++k) t.push_back(forced_end * static_cast<double>(k) / static_cast<double>(m));
+    while (i <= n && p.end_time * static_cast<double>(i) / static_cast<double>(n) < forced_end) ++i;
+  }
+  for (; i <= n; ++i) t.push_back(p.end_time * static_cast<double>(i) / static_cast<double>(n));
+  for (double bp : b.breakpoints)
+    if (bp > 0 && bp < p.end_time) t.push_back(bp);
+  std::sort(t.begin(), t.end());
+  // Drop instants closer than 1e-9 of the run to the one before (a breakpoint on a grid point).
+  std::vector<double> out;
+  out.reserve(t.size());
+  for (double x : t)
+    if (out.empty() || x - out.back() > 1e-9 * p.end_time) out.push_back(x);
+  out.back() = p.end_time;
+  return out;
+}
+
+void CheckRecordSize(const Plan& p, std::size_t count, std::size_t bytes_each, const std::string& what) {
+  const double bytes = static_cast<double>(count) * static_cast<double>(bytes_each);
+  if (bytes <= static_cast<double>(kMaxRecordBytes)) return;
+  throw InputError({p.scenario->file}, "simulation.output_step",
+                   what + " would take " + Fmt("%.3g", bytes / (1 << 30)) + " GiB (" + CountText(static_cast<double>(count)) +
+                       " x " + CountText(static_cast<double>(bytes_each)) + " bytes)",
+                   ShortestText(p.simulation().output_step),
+                   "at most " + Fmt("%.3g", static_cast<double>(kMaxRecordBytes) / (1 << 30)) +
+                       " GiB: a larger simulation.output_step, a shorter simulation.duration or fewer simulation.modes");
+}
+
+void CheckSimulationSize(const Scenario& s) {
+  const double n = 6.0 + static_cast<double>(model::EstimatedDofs(s.model));
+  const double bytes = kDenseCopies * n * n * sizeof(double);
+  if (bytes <= static_cast<double>(kMaxDenseBytes)) return;
+  const double n_max = std::floor(std::sqrt(static_cast<double>(kMaxDenseBytes) / (kDenseCopies * sizeof(double)))) - 6;
+  throw InputError({s.file}, "model",
+                   "a simulation of this model (up to " + CountText(n - 6) + " degrees of freedom) needs about " +
+                       Fmt("%.3g", bytes / (1 << 30)) + " GiB for its dense N x N matrices",
+                   s.model_file,
+                   "at most " + Fmt("%.3g", static_cast<double>(kMaxDenseBytes) / (1 << 30)) + " GiB, about " +
+                       CountText(n_max) +
+                       " degrees of freedom for a simulation (the modes alone: up to 30000): fewer elements or a "
+                       "lower mesh.refinement");
+}
+
 Plan MakePlan(const Scenario& s, const Built& built) {
   Plan p;
   p.scenario = &s;
@@ -164,13 +244,18 @@ Plan MakePlan(const Scenario& s, const Built& built) {
   p.orbit = s.environment.type == EnvironmentType::kOrbit;
   p.nonlinear = c.equations == SimulationConfig::Equations::kNonlinear;
   PlanReference(s, built, p);
-  PlanOutputs(c, p);
+  PlanOutputs(s, c, p);
+  PlanStepBounds(s, p);
   p.warnings = s.warnings;
   WarnShortRun(c, p);
   PlanSolver(c, p);
   p.schemes = s.actuation.schemes;
   if (p.schemes.empty()) p.schemes.push_back({"shuttle", maneuver::SchemeSpec::Type::kShuttle, {}});
   CheckPictures(s, p);
+  if (p.record_motion)  // per scheme and output time the deformed structure (RecordMotion)
+    CheckRecordSize(p, (p.output_times.size() + 1) * p.schemes.size(),
+                    sizeof(double) * (static_cast<std::size_t>(built.spacecraft().num_full()) + 12 + 1),
+                    "the pictures' motion (every output time of every scheme)");
   std::tie(p.span, p.tip_node) = AppendageSpan(built.spacecraft());
   p.free_rotation = p.reference.profile && !p.reference.translation && s.environment.type == EnvironmentType::kSpace;
   return p;

@@ -5,6 +5,7 @@
 //   Plan      what the run will do, decided and checked before any integration (MakePlan)
 // then runs.hpp (Run*: Plan -> RunRecord), analyses.hpp (extra tables), summarise.hpp.
 #include <chrono>
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "scole/model/spacecraft.hpp"
 #include "scole/sim/build_cache.hpp"
 #include "scole/sim/scenario.hpp"
+#include "size_limits.hpp"
 
 namespace scole::sim::jobs {
 
@@ -71,6 +73,12 @@ struct Reference {
 /// body of integrals `in`: [force at O | moment about O], body frame.
 Vec6 ZeroOrderResultant(const dynamics::InertiaIntegrals& in, const dynamics::ReferenceMotion& r);
 
+/// While a forcing acts, the solver's steps and the tabulation of tabulated inputs are at most
+/// this fraction of its shortest time scale (RotationProfile::time_scale: a bang-bang phase,
+/// the actuator's lag 1/lambda, a table's row spacing): ten points on the fastest change, so
+/// that neither can step over it (docs/config.md, "Size limits").
+inline constexpr double kForcedStepFraction = 0.1;
+
 /// What a simulation run does, decided before any integration: every cross-field check of
 /// the scenario has passed when MakePlan returns.
 struct Plan {
@@ -83,6 +91,9 @@ struct Plan {
   double end_time = 0;          ///< [s]
   int steps = 0;                ///< output intervals
   std::vector<double> output_times;  ///< after 0, equally spaced to end_time
+  /// The maneuver's breakpoints and time scales as step bounds (kForcedStepFraction of its
+  /// time scale until its forcing ends; the output step after it).
+  integrate::StepBounds step_bounds;
   integrate::CvodeOptions solver;
   dynamics::Stiffening stiffening = dynamics::Stiffening::kConsistent;
   /// The actuation schemes compared (one integration each); "shuttle" alone when none is set.
@@ -101,6 +112,20 @@ struct Plan {
 
   const SimulationConfig& simulation() const { return *scenario->simulation; }
 };
+
+/// The instants at which a tabulated input (the laboratory's moment, the linearised matrices)
+/// is evaluated: `per_output` points per output interval, at most kForcedStepFraction of the
+/// maneuver's time scale apart until its forcing ends, and every breakpoint; ascending from 0
+/// to end_time. Throws InputError when there would be more than kMaxOutputRows x per_output.
+std::vector<double> TabulationTimes(const Plan& plan, int per_output);
+
+/// Throws InputError when `count` items of `bytes_each` bytes (a tabulation, the pictures'
+/// motion) exceed kMaxRecordBytes; `what` names them, `key` what the user can change.
+void CheckRecordSize(const Plan& plan, std::size_t count, std::size_t bytes_each, const std::string& what);
+
+/// Throws InputError, before the model is built, when the simulation's dense matrices
+/// (kDenseCopies of N x N, N = 6 + model::EstimatedDofs) would exceed kMaxDenseBytes.
+void CheckSimulationSize(const Scenario& scenario);
 
 /// Plans the run of `scenario` (which has a simulation section) on its built model. Throws
 /// InputError for a combination the run cannot do.

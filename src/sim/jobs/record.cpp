@@ -27,7 +27,21 @@ SchemeRecorder::SchemeRecorder(const Plan& plan, const Built& built, RunRecord& 
       probes_(*plan.scenario, built.spacecraft(), PreloadOf(*plan.scenario, built)) {
   Pq_ = spacecraft_.T_deform().middleCols(spacecraft_.q_offset(), spacecraft_.num_q());
   u_full_.resize(spacecraft_.num_full());
-  if (first()) record_.probe_columns = probes_.columns();
+  if (!first()) return;
+  record_.probe_columns = probes_.columns();
+  // history.csv: rows x columns (HistoryTable), counted before the integration: the reference
+  // columns and conserved quantities (at most kSharedColumns), per scheme its energies, modal
+  // force, drive (kSchemeColumns) and the probes' columns.
+  constexpr std::size_t kSharedColumns = 16, kSchemeColumns = 10;
+  const std::size_t rows = plan.output_times.size() + 1,
+                    columns = kSharedColumns + plan.schemes.size() * (kSchemeColumns + record_.probe_columns.size());
+  if (static_cast<double>(rows) * static_cast<double>(columns) > static_cast<double>(kMaxHistoryCells))
+    throw InputError({plan.scenario->file}, "simulation.output_step",
+                     "history.csv would have " + Fmt("%.3g", static_cast<double>(rows)) + " rows x about " +
+                         std::to_string(columns) + " columns",
+                     Fmt("%.17g", plan.simulation().output_step),
+                     "at most " + Fmt("%.3g", static_cast<double>(kMaxHistoryCells)) +
+                         " cells: a larger simulation.output_step, a shorter simulation.duration, fewer schemes or probes");
 }
 
 void SchemeRecorder::SetElastic(const Vec& q_fe, const Vec& qd_fe, const Vec& qdd_fe) {

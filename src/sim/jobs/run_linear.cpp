@@ -133,6 +133,20 @@ void SampleTabulated(const Plan& plan, const Built& built, const Linearisable& L
   SampleFlight(OrbitReference(plan, t), t, x, xd, xdd, q, qd, qdd, rec);
 }
 
+// The linearised matrices at the knots: two per output interval, and the maneuver resolved
+// (TabulationTimes: a coarse output step must not interpolate them across the maneuver).
+std::vector<dynamics::LinearizedMatrices> Tabulate(const Plan& plan, const Linearisable& L,
+                                                   const std::vector<double>& knots) {
+  const auto n_x = static_cast<std::size_t>(L.q_at) + static_cast<std::size_t>(L.nq);
+  // Per knot M, G, K_S, K_NS here and M, G, K in TabulatedLinear: 7 N x N matrices.
+  CheckRecordSize(plan, knots.size(), sizeof(double) * (7 * n_x * n_x + 8 * n_x),
+                  "the linearised matrices tabulated along the maneuver (7 N x N per knot)");
+  std::vector<dynamics::LinearizedMatrices> tab;
+  tab.reserve(knots.size());
+  for (double t : knots) tab.push_back(L.at(t));
+  return tab;
+}
+
 }  // namespace
 
 RunRecord RunTabulated(const Plan& plan, const Built& built, const ProgressFn& progress) {
@@ -149,12 +163,8 @@ RunRecord RunTabulated(const Plan& plan, const Built& built, const ProgressFn& p
     MakeOrbitLinearisable(plan, built, L);
     if (c.modes > 0) NoteRaisedCount(record.notes, "simulation.modes", c.modes, static_cast<int>(L.Xq.cols()));
   }
-  std::vector<double> knots;
-  std::vector<dynamics::LinearizedMatrices> tab;
-  for (int i = 0; i <= 2 * plan.steps; ++i) {
-    knots.push_back(plan.end_time * i / (2 * plan.steps));
-    tab.push_back(L.at(knots.back()));
-  }
+  const std::vector<double> knots = TabulationTimes(plan, 2);
+  const std::vector<dynamics::LinearizedMatrices> tab = Tabulate(plan, L, knots);
   // A prescribed drive: the rigid rows and columns dropped, x = q.
   const int qa = plan.prescribed ? 0 : L.q_at;
   auto reduced = [&L](dynamics::LinearizedMatrices m) { return ElasticPart(std::move(m), L.q_at, L.nq); };
@@ -187,11 +197,13 @@ RunRecord RunTabulated(const Plan& plan, const Built& built, const ProgressFn& p
   integrate::CvodeIntegrator cv(sys, plan.solver);
   SchemeRecorder rec(plan, built, record, 0, progress);
   Vec ydot(2 * N);
-  int row = 0;
   auto drive = [&](double t, const Vec& y) {  // the zero-order resultant and the rigid rows' reaction
     if (!plan.prescribed) return;
     sys.Rhs(t, y, ydot);
-    rec.Drive(DriveOfLinearised(tab[std::min<std::size_t>(2 * row++, tab.size() - 1)], L.q_at, y, ydot));
+    // The knot at t (every output time is one: TabulationTimes).
+    auto k = static_cast<std::size_t>(std::lower_bound(knots.begin(), knots.end(), t) - knots.begin());
+    if (k == knots.size() || (k > 0 && t - knots[k - 1] < knots[k] - t)) --k;
+    rec.Drive(DriveOfLinearised(tab[k], L.q_at, y, ydot));
   };
   auto sample = [&](double t, const Vec& y) {  // the motion at t, for the sensors and pointing
     if (!rec.sampling()) return;
@@ -207,7 +219,7 @@ RunRecord RunTabulated(const Plan& plan, const Built& built, const ProgressFn& p
     sample(t, y);
     const Vec qr = y.segment(qa, L.nq);
     rec.Track(t, L.Xq.size() ? Vec(L.Xq * qr) : qr);
-  });
+  }, plan.step_bounds);
   ThrowIfFailed(res);
   AddStats(record.stats, cv.stats());
   return record;
@@ -414,7 +426,7 @@ void IntegrateLinearScheme(const Plan& plan, const Built& built, const FreeOpera
     if (plan.record_motion) RecordMotion(plan, built.spacecraft(), t, x_full, R.motion);
   };
   on_output(0, Vec::Zero(ode.size()));
-  ThrowIfFailed(cv.Integrate(0, Vec::Zero(ode.size()), plan.output_times, on_output));
+  ThrowIfFailed(cv.Integrate(0, Vec::Zero(ode.size()), plan.output_times, on_output, plan.step_bounds));
   AddStats(record.stats, cv.stats());
 }
 
@@ -494,7 +506,7 @@ void IntegratePrescribedScheme(const Plan& plan, const Built& built, const FreeO
     }
   };
   on_output(0, Vec::Zero(ode.size()));
-  ThrowIfFailed(cv.Integrate(0, Vec::Zero(ode.size()), plan.output_times, on_output));
+  ThrowIfFailed(cv.Integrate(0, Vec::Zero(ode.size()), plan.output_times, on_output, plan.step_bounds));
   AddStats(record.stats, cv.stats());
 }
 

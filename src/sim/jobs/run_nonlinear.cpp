@@ -35,12 +35,12 @@ struct MomentTable {
 
 // Shuttle-only actuation in the laboratory: the moment that makes the rigid reference exact
 // for the hanging (sagged) structure (Eq. 47: inertia, gyroscopic and gravity terms), from the
-// linearisation's zero-order resultant, on four points per output interval.
+// linearisation's zero-order resultant, on four points per output interval and at least ten
+// per time scale of the maneuver (TabulationTimes).
 MomentTable LabShuttleMoment(const Plan& plan, dynamics::NonlinearLab& bare) {
   MomentTable table;
   const Vec y_rest = bare.Equilibrium();
-  for (int i = 0; i <= 4 * plan.steps; ++i) {
-    const double t = plan.end_time * i / (4 * plan.steps);
+  for (const double t : TabulationTimes(plan, 4)) {  // the maneuver resolved, whatever the output step
     const dynamics::RigidReference r = LabReference(plan, t);
     Vec y = y_rest;
     y[bare.quat_at()] = r.attitude.w();
@@ -145,7 +145,7 @@ RunRecord RunLaboratory(const Plan& plan, const Built& built, const ProgressFn& 
     sample(t, y);
     const Vec qr = y.segment(sys.q_at(), sys.n());
     rec.Track(t, L.basis.size() ? Vec(L.basis * qr) : qr);
-  });
+  }, plan.step_bounds);
   ThrowIfFailed(res);
   AddStats(record.stats, cv.stats());
   return record;
@@ -281,7 +281,7 @@ void IntegrateFreeScheme(const Plan& plan, const Built& built, const dynamics::I
     rec.Row(t, sys.VibrationEnergy(y), E, H.norm());
     const Vec qr = y.segment(sys.q_at(), sys.n());
     rec.Track(t, Xc.size() ? Vec(Xc * qr) : qr);
-  });
+  }, plan.step_bounds);
   ThrowIfFailed(res);
   AddStats(record.stats, cv.stats());
 }
@@ -346,7 +346,7 @@ void IntegratePrescribedScheme(const Plan& plan, const Built& built, const dynam
     if (plan.orbit) record.orbit->max_lvlh_angle = std::max(record.orbit->max_lvlh_angle, AngleFromLvlh(sys.free(), full));
     const Vec qr = y.head(sys.n());
     rec.Track(t, Xc.size() ? Vec(Xc * qr) : qr);
-  });
+  }, plan.step_bounds);
   ThrowIfFailed(res);
   AddStats(record.stats, cv.stats());
 }

@@ -4,8 +4,11 @@
 #include "scole/sim/simulation_job.hpp"
 
 #include <chrono>
+#include <optional>
+#include <string>
 
 #include "analyses.hpp"
+#include "build_stage.hpp"
 #include "plan.hpp"
 #include "runs.hpp"
 #include "summarise.hpp"
@@ -45,9 +48,17 @@ std::vector<NamedFile> Pictures(const jobs::Plan& plan, const jobs::Built& built
 
 SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progress, BuildCache* cache) {
   const auto started = std::chrono::steady_clock::now();  // setup (model, integrals, modes) included
+  jobs::CheckSimulationSize(s);  // before anything is built
+  std::optional<jobs::BuildStage> stage;
+  stage.emplace("building the model (mesh, matrices, inertia integrals, modes: up to " +
+                std::to_string(model::EstimatedDofs(s.model)) + " degrees of freedom)");
   const jobs::Built built(s, cache);
+  stage.emplace("planning the run");
   const jobs::Plan plan = jobs::MakePlan(s, built);
+  stage.emplace("building and integrating the equations of motion (" + std::to_string(plan.output_times.size()) +
+                " output rows, " + std::to_string(plan.schemes.size()) + " schemes)");
   jobs::RunRecord record = Run(plan, built, progress);
+  stage.emplace("the analyses and results of the run (" + std::to_string(record.dof) + " degrees of freedom)");
   const jobs::Analyses analyses = Analyse(plan, built, record);
 
   SimulationJobResult out;
@@ -61,6 +72,7 @@ SimulationJobResult RunSimulationJob(const Scenario& s, const ProgressFn& progre
   out.files = jobs::MatrixFiles(plan, record.matrices);
   for (auto& f : jobs::MatrixFiles(plan, analyses.matrices)) out.files.push_back(std::move(f));
   // After the integration and every result: a picture that cannot be drawn is a warning.
+  stage.emplace("drawing the pictures");
   for (auto& f : Pictures(plan, built, record, analyses, out.warnings)) out.files.push_back(std::move(f));
   if (!out.warnings.empty()) out.summary["warnings"] = out.warnings;
   return out;

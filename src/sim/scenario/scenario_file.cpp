@@ -17,6 +17,7 @@
 #include "scole/io/model_file.hpp"
 #include "scole/io/yaml_archive.hpp"
 #include "scole/sim/scenario.hpp"
+#include "../jobs/size_limits.hpp"
 
 namespace scole::sim {
 
@@ -433,6 +434,10 @@ void ReadSimulation(const ConfigNode& r, Scenario& s, BuildCache*) {
   SimulationKeys keys{c, s.environment.type};
   YamlReadArchive::Read(r, keys);
   CheckSimulation(r, c, s.environment.type);
+  if (c.duration > 0)  // the default end (the maneuver's + 2 s) is checked by the plan
+    if (const auto problem = jobs::OutputRowsProblem(c.duration, c.output_step))
+      r[r.Has("output_step") ? "output_step" : "duration"].Fail(problem->message, ShortestText(c.output_step),
+                                                                problem->allowed);
   s.simulation = c;
 }
 
