@@ -13,7 +13,8 @@ class 1): tested by physics, not by examples.
     matrices of the first-order run) resolve the maneuver whatever the output step: one row
     at the end gives the vibration energy the fine run has there;
   - `--set simulation.duration=1e8` (1e10 rows) is refused before the run: exit 1, the limit,
-    the key's line and what is allowed, no result written.
+    the key's line and what is allowed, no result written; so is a maneuver whose time scale
+    would need more than 1e8 bounded steps (a table with rows 1e-9 s apart).
 
 Tolerances: every run integrates with rtol 1e-8 (the bundled scenarios'). While the maneuver
 acts both runs of a pair take steps of at most 0.1 of its time scale and stop at the same
@@ -143,6 +144,13 @@ def check_refused(sim, configs, work, problems):
     files = sorted(os.listdir(out)) if os.path.isdir(out) else []
     if files != ["error.json"]:
         problems.append(f"duration 1e8: the output directory holds {files}, expected error.json alone")
+    # A table whose rows are 1e-9 s apart: 3e10 steps of 0.1 of that, refused before the run.
+    out = os.path.join(work, "too-many-steps")
+    p = run(sim, os.path.join(configs, "scole-roll30-table.yaml"), out,
+            ["maneuver.table=[[0,0],[1e-9,0],[2,10],[3,30]]"], rc=1)
+    for words in ("shortest time scale, 1e-09 s", "solver steps", "at most 1e+08 steps"):
+        if words not in p.stderr:
+            problems.append(f"table rows 1e-9 s apart: '{words}' not in the message:\n{p.stderr}")
 
 
 def main():

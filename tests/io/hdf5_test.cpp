@@ -30,7 +30,7 @@ TEST_F(io_Hdf5, TablesAndSummaryReadBack) {
   Column& c = t.Add("c", "");
   c.values = {std::nan(""), 3.14159265358979323846};
   c.blank_nan = true;
-  EXPECT_EQ(CsvText(t), "time [s],a, b,c\n0,0.333333,\n0.01,-2,3.1415927\n");
+  EXPECT_EQ(CsvText(t), "time [s],\"a, b\",c\n0,0.333333,\n0.01,-2,3.1415927\n");  // RFC 4180: "a, b" one cell
   const std::string image = Hdf5ResultsImage(summary, {t});
   ASSERT_GT(image.size(), 8u);
   EXPECT_EQ(image.substr(0, 8), std::string("\x89HDF\r\n\x1a\n", 8));  // the HDF5 signature

@@ -7,6 +7,7 @@
 #include "io_test_util.hpp"
 #include "scole/core/error.hpp"
 #include "scole/io/model_file.hpp"
+#include "scole/model/spacecraft.hpp"
 
 namespace scole::io {
 namespace {
@@ -183,7 +184,8 @@ TEST_F(io_Inertia, IndefiniteAndNegativeAreRejected) {
 }
 
 // Every file of data/models/invalid/ but the valid no-suspension.yaml is rejected with an
-// InputError that points into that file (the CLI tests check the exact messages).
+// InputError that points into that file (the CLI tests check the exact messages): by the
+// reader, or by model::Spacecraft::Build's size check.
 TEST(io_ModelFile, EveryBrokenModelIsAnInputErrorWithALocation) {
   namespace fs = std::filesystem;
   int broken = 0;
@@ -199,7 +201,9 @@ TEST(io_ModelFile, EveryBrokenModelIsAnInputErrorWithALocation) {
     }
     ++broken;
     try {
-      LoadModel(path);
+      // Read, or (too-many-dofs.yaml: every key in range, the whole too large) refused by the
+      // build before anything is built, at its largest member's line.
+      model::Spacecraft::Build(LoadModel(path), {});
       ADD_FAILURE() << "accepted";
     } catch (const InputError& err) {
       EXPECT_EQ(err.where().file, path);

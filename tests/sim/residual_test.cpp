@@ -88,7 +88,10 @@ TEST(sim_Residual, Roll30TheSameWhereverTheRunStops) {
     std::printf("%-14s residual %.10g (4.77 s) %.10g (6 s), rel. %.2e; energy.final %.6g / %.6g\n", scheme, ea, eb,
                 std::abs(ea - eb) / eb, fa, fb);
     EXPECT_GT(eb, 0) << scheme;
-    EXPECT_NEAR(ea, eb, 1e-6 * eb) << scheme;
+    // The ten actuators' 5.4e-5 lb ft: 2.0e-6 since the solver stops at the maneuver's
+    // switches (issue 15: 4.6e-7 before), still far inside what atol 1e-10 on their ~1e-3
+    // amplitudes allows over the ~1e4 steps (1e-7 each); the others 1e-7 and below.
+    EXPECT_NEAR(ea, eb, (std::string(scheme) == "ten_actuators" ? 5e-6 : 1e-6) * eb) << scheme;
     // Over the 6-s run's 323 post-maneuver outputs (~1e4 steps): the ten actuators leave
     // 5e-5 lb ft, modal amplitudes ~1e-3, where atol 1e-10 is a 1e-7 local error per step
     // (measured: 1.2e-6 for them, 8e-10 for the shuttle's 0.27 lb ft); 1e-5 allowed.

@@ -121,7 +121,9 @@ void PlanStepBounds(const Scenario& s, Plan& p) {
                      "its shortest time scale, " + ShortestText(scale) + " s, over its " +
                          ShortestText(std::min(b.forcing_end, p.end_time)) + " s needs " + CountText(steps) +
                          " solver steps (" + ShortestText(kForcedStepFraction) + " of the time scale each)",
-                     "", "at most " + CountText(kMaxForcedSteps) + " steps: a slower maneuver (time scale / duration)");
+                     "", "at most " + CountText(kMaxForcedSteps) +
+                         " steps: a maneuver whose fastest change is not so far below its length (table rows farther "
+                         "apart, a lower maneuver.actuator_rate)");
 }
 
 /// A duration that stops the run before its maneuver ends: every after-maneuver figure then
@@ -201,13 +203,9 @@ std::vector<double> TabulationTimes(const Plan& p, int per_output) {
   for (double bp : b.breakpoints)
     if (bp > 0 && bp < p.end_time) t.push_back(bp);
   std::sort(t.begin(), t.end());
-  // Drop instants closer than 1e-9 of the run to the one before (a breakpoint on a grid point).
-  std::vector<double> out;
-  out.reserve(t.size());
-  for (double x : t)
-    if (out.empty() || x - out.back() > 1e-9 * p.end_time) out.push_back(x);
-  out.back() = p.end_time;
-  return out;
+  // Each instant once (a breakpoint on a grid point): an interpolation needs distinct knots.
+  t.erase(std::unique(t.begin(), t.end()), t.end());
+  return t;
 }
 
 void CheckRecordSize(const Plan& p, std::size_t count, std::size_t bytes_each, const std::string& what) {
