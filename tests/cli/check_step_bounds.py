@@ -142,8 +142,9 @@ def check_refused(sim, configs, work, problems):
         if words not in p.stderr:
             problems.append(f"duration 1e8: '{words}' not in the message:\n{p.stderr}")
     files = sorted(os.listdir(out)) if os.path.isdir(out) else []
-    if files != ["error.json"]:
-        problems.append(f"duration 1e8: the output directory holds {files}, expected error.json alone")
+    # error.json and the manifest that lists it (docs/results.md, "manifest.json"): no table.
+    if files != ["error.json", "manifest.json"]:
+        problems.append(f"duration 1e8: the output directory holds {files}, expected error.json and manifest.json")
     # A table whose rows are 1e-9 s apart: 3e10 steps of 0.1 of that, refused before the run.
     out = os.path.join(work, "too-many-steps")
     p = run(sim, os.path.join(configs, "scole-roll30-table.yaml"), out,

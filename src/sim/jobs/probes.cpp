@@ -193,9 +193,9 @@ void Probes::AddColumns(const UnitSystem& u) {
   }
   const std::string F = u.force, M = u.force + " " + u.length;
   for (const LoadStation& l : loads_)
-    for (const auto& [key, unit] : {std::pair{"axial", F}, {"shear_y", F}, {"shear_z", F}, {"torque", M},
+    for (const auto& [key, col_unit] : {std::pair{"axial", F}, {"shear_y", F}, {"shear_z", F}, {"torque", M},
                                     {"moment_y", M}, {"moment_z", M}})
-      columns_.push_back({l.name, l.name + " " + key, key, unit, ProbeColumn::Kind::kLoad});
+      columns_.push_back({l.name, l.name + " " + key, key, col_unit, ProbeColumn::Kind::kLoad});
   if (pointing_.empty()) return;
   using K = ProbeColumn::Kind;
   for (int k = 0; k < 3; ++k) columns_.push_back({"attitude", std::string("attitude ") + comp[k], "", "rad", K::kHistory});
