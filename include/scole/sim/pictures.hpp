@@ -167,9 +167,16 @@ struct PicturesConfig {
     bool mode_shapes = true;  ///< the modal job
   };
   /// The keys of the `output` section; a key the run cannot use is an error when given
-  /// (docs/config.md, "Which keys each run uses").
+  /// (docs/config.md, "Which keys each run uses"). Without `use`: everything (an overload, not
+  /// a default argument `Use use = {}`: clang rejects a nested class's default member
+  /// initializers in a default argument inside the enclosing class).
   template <typename Archive>
-  void Serialize(Archive& a, Use use = {}) {
+  void Serialize(Archive& a) {
+    Serialize(a, Use{});
+  }
+  /// The same for a run that can draw what `use` says.
+  template <typename Archive>
+  void Serialize(Archive& a, Use use) {
     const Misplaced cannot_draw =
         use.plots ? Misplaced{true,
                               "time-lapses, frames and ParaView series draw the first-order deformation of a "
