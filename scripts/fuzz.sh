@@ -5,9 +5,10 @@
 #
 #   scripts/fuzz.sh [SECONDS] [HARNESS...]      (docs/testing.md, fuzz/README.md)
 #
-# SECONDS per harness (default $FUZZ_TIME, else 60): two thirds with libFuzzer's default input
-# length (the largest seed, at least 4 KB), one third with -max_len=65536 and generated large
-# seeds (fuzz/make_seeds.py), continuing from the first pass's corpus. HARNESS: model scenario
+# SECONDS per harness (default $FUZZ_TIME, else 60): two thirds with the short inputs a quick
+# fuzzer prefers (-max_len=8192: libFuzzer's default would be the largest file of the corpus,
+# which keeps the long pass's inputs), one third with -max_len=65536 and generated large seeds
+# (fuzz/make_seeds.py), continuing from the first pass's corpus. HARNESS: model scenario
 # sweep urdf set (default: all).
 # Environment: BUILD_DIR (build-fuzz), FUZZ_OUT (out-fuzz: corpora, logs, crashes; kept between
 # runs, so a corpus grows), FUZZ_PARALLEL (2 harnesses at a time), FUZZ_TIMEOUT (30 s per
@@ -67,7 +68,7 @@ run_pass() {
 # fuzz_one HARNESS: the short pass, then the long one.
 fuzz_one() {
   local h=$1 short=$(( secs * 2 / 3 ))
-  run_pass "$h" short "$short" "$out/seeds/$h" --
+  run_pass "$h" short "$short" "$out/seeds/$h" -- -max_len=8192
   run_pass "$h" long $(( secs - short )) "$out/seeds/$h" "$out/seeds/large/$h" -- -max_len=65536 -len_control=0
 }
 # stats HARNESS PASS: one line of the pass's log.
