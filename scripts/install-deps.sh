@@ -16,7 +16,7 @@ pkgs=(cmake g++ make pkgconf
   libosmesa6-dev libgl-dev libyaml-cpp-dev libgtest-dev libgmock-dev libpng-dev
   libfreetype-dev fonts-dejavu-core libstb-dev
   libopenmpi-dev openmpi-bin libbenchmark-dev libhdf5-dev
-  libplplot-dev plplot-driver-cairo libspectra-dev python3)
+  libplplot-dev plplot-driver-cairo libspectra-dev libssl-dev python3)
 [ "$fuzz" = 0 ] || pkgs+=(clang-14 libclang-rt-14-dev llvm-14 libomp-14-dev)
 missing=()
 for p in "${pkgs[@]}"; do

@@ -23,7 +23,7 @@ function(scole_module name)
   scole_target_warnings(scole_${name})
 endfunction()
 
-scole_module(core SOURCES core/error.cpp core/units.cpp DEPS Eigen3::Eigen)
+scole_module(core SOURCES core/error.cpp core/units.cpp core/input_file.cpp DEPS Eigen3::Eigen)
 scole_module(fe SOURCES fe/beam_element.cpp fe/mesh.cpp fe/assembly.cpp fe/modal.cpp
              DEPS scole::core)
 target_include_directories(scole_fe SYSTEM PRIVATE ${SCOLE_SPECTRA_INCLUDE})
@@ -41,7 +41,9 @@ scole_module(dynamics SOURCES dynamics/inertia_integrals.cpp dynamics/flexible_b
 scole_module(maneuver SOURCES maneuver/profile.cpp maneuver/actuation.cpp maneuver/maneuver_config.cpp
              DEPS scole::model)
 scole_module(io SOURCES io/yaml_reader.cpp io/config_node.cpp io/yaml_archive.cpp io/config_override.cpp io/csv.cpp io/hdf5_results.cpp io/model_file.cpp io/urdf_reader.cpp io/json.cpp
-             DEPS scole::model PRIVATE_DEPS yaml-cpp::yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge)
+                        io/atomic_outputs.cpp io/sha256.cpp
+             DEPS scole::model PRIVATE_DEPS yaml-cpp::yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge
+                          OpenSSL::Crypto)
 scole_module(sim SOURCES sim/scenario/scenario_file.cpp sim/run_case.cpp sim/build_cache.cpp
                          sim/jobs/plan.cpp sim/jobs/record.cpp sim/jobs/linearised.cpp
                          sim/jobs/run_nonlinear.cpp sim/jobs/run_linear.cpp sim/jobs/analyses.cpp

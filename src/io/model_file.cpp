@@ -1,9 +1,9 @@
 #include "scole/io/model_file.hpp"
 
 #include <filesystem>
-#include <functional>
 #include <map>
 #include <set>
+#include <utility>
 
 #include "inertia_check.hpp"
 #include "urdf_reader.hpp"
@@ -92,10 +92,16 @@ ConnectionSpec ReadConnection(const YamlReader& r, bool is_joint, const model::M
 // part has a singular stiffness (it would float away) and is rejected here, with its name.
 void CheckConnected(const model::ModelSpec& m, const YamlReader& members) {
   std::map<std::string, std::string> parent;
-  std::function<std::string(const std::string&)> find = [&](const std::string& a) {
-    auto it = parent.find(a);
-    if (it == parent.end() || it->second == a) return parent[a] = a;
-    return it->second = find(it->second);
+  // Union-find without recursion (a chain of 10^5 members would be as deep).
+  const auto find = [&](const std::string& a) {
+    std::string root = a;
+    for (auto it = parent.find(root); it != parent.end() && it->second != root; it = parent.find(root)) root = it->second;
+    parent[root] = root;
+    for (std::string x = a; x != root;) {  // path compression
+      std::string& up = parent[x];
+      x = std::exchange(up, root);
+    }
+    return root;
   };
   auto in_suspension = [&](const std::string& n) {
     return m.suspension && m.suspension->members[0] == n;
@@ -214,17 +220,16 @@ model::MemberSpec ReadMember(const YamlReader& r, const model::ModelSpec& m, std
   return mm;
 }
 
-model::LumpedMassSpec ReadLumpedMass(const YamlReader& r, const model::ModelSpec& m) {
+model::LumpedMassSpec ReadLumpedMass(const YamlReader& r, const model::ModelSpec& m, std::set<std::string>& names) {
   r.ExpectMap({"name", "point", "mass", "body", "source"});
   model::LumpedMassSpec l;
   l.where = r.where();
   l.name = r["name"].AsString();
-  for (const auto& other : m.lumped_masses)
-    if (other.name == l.name)
-      r["name"].Fail("duplicate lumped mass name", l.name,
-                     m.rigid_parts_urdf.empty() ? "a unique name"
-                                                : "a unique name (the links of " + m.rigid_parts_urdf +
-                                                      " with <inertial> are lumped masses too)");
+  if (!names.insert(l.name).second)
+    r["name"].Fail("duplicate lumped mass name", l.name,
+                   m.rigid_parts_urdf.empty() ? "a unique name"
+                                              : "a unique name (the links of " + m.rigid_parts_urdf +
+                                                    " with <inertial> are lumped masses too)");
   l.point = r["point"].AsString();
   if (!m.FindPoint(l.point)) r["point"].Fail("unknown point", l.point, PointNames(m));
   l.mass = r["mass"].Positive();
@@ -308,7 +313,9 @@ model::ModelSpec LoadModel(const std::string& path, const std::string& text,
   if (root.Has("lumped_masses")) {
     const YamlReader lm = root["lumped_masses"];
     lm.ExpectSequence();
-    for (std::size_t i = 0; i < lm.size(); ++i) m.lumped_masses.push_back(ReadLumpedMass(lm.At(i), m));
+    std::set<std::string> names;  // with the URDF's lumped masses
+    for (const auto& l : m.lumped_masses) names.insert(l.name);
+    for (std::size_t i = 0; i < lm.size(); ++i) m.lumped_masses.push_back(ReadLumpedMass(lm.At(i), m, names));
   }
   if (root.Has("suspension")) m.suspension = ReadSuspension(root["suspension"], m);
   CheckConnected(m, members);

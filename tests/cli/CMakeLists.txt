@@ -91,11 +91,14 @@ cli_args(two_configs RC 1 ARGS "${space_config}|${space_config}" STDERR "more th
 cli_args(config_file_missing RC 1 ARGS "@WORK@/no-such.yaml" STDERR "^scole-sim: error: .*no-such\\.yaml: cannot open file")
 cli_args(quiet RC 0 ARGS "${space_config}|--quiet" STDOUT "^$")
 # -o naming an existing file: a clean bad-input error, and the file is left alone.
-cli_args(output_is_a_file RC 1 ARGS "${space_config}|-o|@WORK@/taken/file" STDERR "cannot create the output directory"
+cli_args(output_is_a_file RC 1 ARGS "${space_config}|-o|@WORK@/taken/file" STDERR "the output path exists and is not a directory"
          TOUCH "@WORK@/taken/file" UNCHANGED "@WORK@/taken")
-# A failing run leaves the files of an earlier run as they were and adds error.json.
-cli_args(failure_keeps_old_outputs RC 1 ARGS "${bad_config}|-o|@WORK@/out" STDERR "^scole-sim: error: "
-         TOUCH "@WORK@/out/summary.json" UNCHANGED "@WORK@/out" ALSO error.json)
+# A directory of someone's files (here a summary.json not written by scole-sim: no manifest) is
+# never replaced, even by error.json. That a failure keeps an earlier run's result beside
+# error.json: cli_atomic_outputs (check_atomic.py) and io_AtomicOutputs.
+cli_args(foreign_output_dir_refused RC 1 ARGS "${bad_config}|-o|@WORK@/out"
+         STDERR "^scole-sim: error: .*not a scole-sim result directory"
+         TOUCH "@WORK@/out/summary.json" UNCHANGED "@WORK@/out")
 
 # The validity guard: the paper's 180-degree roll with shuttle-only actuation leaves the
 # small-motion range (Sec. VIII).
@@ -122,6 +125,21 @@ if(cli_python)
            COMMAND ${cli_python} ${cli_dir}/check_loads.py ${sim} ${PROJECT_SOURCE_DIR}/data/configs/hub-slew45.yaml
                    ${cli_work}/member_loads)
   set_tests_properties(cli_member_loads PROPERTIES LABELS "cli" TIMEOUT 1200)  # 14 s; 300 s under ASan
+  # The solver never steps over the maneuver; run sizes refused before the run (issue 15)
+  add_test(NAME cli_step_bounds
+           COMMAND ${cli_python} ${cli_dir}/check_step_bounds.py ${sim} ${PROJECT_SOURCE_DIR}/data/configs
+                   ${cli_work}/step_bounds)
+  set_tests_properties(cli_step_bounds PROPERTIES LABELS "cli" TIMEOUT 1200)
+  # A model too large: refused before the build, or (memory limited) exit 1, never a signal (issue 15)
+  add_test(NAME cli_too_large
+           COMMAND ${cli_python} ${cli_dir}/check_too_large.py ${sim} ${PROJECT_SOURCE_DIR}/data/configs
+                   ${cli_work}/too_large)
+  set_tests_properties(cli_too_large PROPERTIES LABELS "cli" TIMEOUT 900 SKIP_RETURN_CODE 77)
+  # A scheme name with a comma, a quote and a line break: history.csv stays RFC 4180 (issue 15)
+  add_test(NAME cli_csv_names
+           COMMAND ${cli_python} ${cli_dir}/check_csv_names.py ${sim} ${PROJECT_SOURCE_DIR}/data/configs
+                   ${cli_work}/csv_names)
+  set_tests_properties(cli_csv_names PROPERTIES LABELS "cli" TIMEOUT 300)
 endif()
 
 # --- --set, --print-config, error.json, signals, sweeps (issue 5) -----------------------------
@@ -229,11 +247,22 @@ else()
   message(STATUS "tests/cli: no MPI: cli_sweep_mpi is not built")
 endif()
 
+# Whole or not at all (issue 15): SIGKILL at each stage of the commit (SCOLE_SIM_FAULT), stale
+# staging, planted symlinks, bad -o, sweep --resume after each kind of damage.
+add_test(NAME cli_atomic_outputs
+         COMMAND ${cli_python} ${cli_dir}/check_atomic.py ${sim} ${cli_dir}/data ${cli_work}/atomic)
+set_tests_properties(cli_atomic_outputs PROPERTIES LABELS "cli;sweep" TIMEOUT 600)
+
 # Runs that never lose a result; --set KEY=null; the traps' warnings; neutral names (issue 14).
 add_test(NAME cli_robust
          COMMAND ${cli_python} ${cli_dir}/check_robust.py ${sim} ${PROJECT_SOURCE_DIR}/data/configs ${cli_dir}/data
                  ${cli_work}/robust)
 set_tests_properties(cli_robust PROPERTIES LABELS "cli" TIMEOUT 300)
+
+# Hostile and extreme input (issue 15): FIFOs, /dev/zero, huge numbers and strings, deep URDF,
+# 2^70 sweep cases, a second YAML document, a quoted sweep value: exit 1 promptly, never a signal.
+add_test(NAME cli_hostile COMMAND ${cli_python} ${cli_dir}/check_hostile.py ${sim} ${cli_work}/hostile)
+set_tests_properties(cli_hostile PROPERTIES LABELS "cli" TIMEOUT 300)
 
 # --hdf5: results.h5 beside the CSVs (its content: tests/io/hdf5_test.cpp).
 if(SCOLE_HAVE_HDF5)
