@@ -59,7 +59,9 @@ run_pass() {
   local d="$out/$h"
   mkdir -p "$d/corpus" "$d/crashes"
   set +e
-  "$build/fuzz/fuzz_$h" "$d/corpus" "${dirs[@]}" -dict="$out/dicts/$h.dict" -max_total_time="$t" \
+  # A wall-clock bound over libFuzzer's own: after an out-of-memory report ASan's memory profile
+  # of a 2 GB heap took more than 13 minutes (exit 124 or 137 then: reported below, no hang).
+  timeout -k 10 $(( t + 120 )) "$build/fuzz/fuzz_$h" "$d/corpus" "${dirs[@]}" -dict="$out/dicts/$h.dict" -max_total_time="$t" \
     -timeout="${FUZZ_TIMEOUT:-30}" -rss_limit_mb="${FUZZ_RSS_MB:-2048}" -artifact_prefix="$d/crashes/" \
     -print_final_stats=1 "$@" > "$d/$pass.log" 2>&1
   echo $? > "$d/$pass.rc"

@@ -88,9 +88,10 @@ YAML::Node ParseValue(const ConfigOverride& o) {
   if (o.value.size() > kMaxOverrideChars)
     Bad(o, "the value is too long", o.value, "at most " + std::to_string(kMaxOverrideChars) + " characters of YAML");
   try {
-    const std::vector<YAML::Node> docs = YAML::LoadAll(o.value);  // Load would drop a second one
-    if (docs.size() > 1) Bad(o, "a second YAML document (after '---') in the value", o.value, "one YAML value");
-    YAML::Node v = docs.empty() ? YAML::Node() : docs[0];
+    const detail::FirstYamlDocument d = detail::ParseFirstYamlDocument(o.value);  // YAML::Load would drop a second one
+    if (d.stuck_at) Bad(o, "the value is not valid YAML", o.value, "a YAML value (number, word, [list], {map})");
+    if (d.second) Bad(o, "a second YAML document (after '---') in the value", o.value, "one YAML value");
+    YAML::Node v = d.node;
     if (!v || v.IsNull())
       Bad(o, "empty value", o.value, "a YAML value (number, word, [list], {map}), or null to remove the key");
     return v;

@@ -1,9 +1,12 @@
 #include "yaml_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <unordered_set>
+
+#include <yaml-cpp/eventhandler.h>
 
 #include "scole/core/input_file.hpp"
 
@@ -11,19 +14,61 @@ namespace scole::io::detail {
 
 std::string ReadYamlText(const std::string& path) { return ReadInputFile(path); }
 
+namespace {
+// Records where each document starts (its '---' or first token) and where its content starts
+// (the first node: what an error about the document points at).
+struct DocumentStarts : YAML::EventHandler {
+  std::vector<YAML::Mark> starts, contents;
+  void Node(const YAML::Mark& m) {
+    if (contents.size() < starts.size()) contents.push_back(m);
+  }
+  void OnDocumentStart(const YAML::Mark& m) override { starts.push_back(m); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { Node(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { Node(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { Node(m); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    Node(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    Node(m);
+  }
+  void OnMapEnd() override {}
+};
+}  // namespace
+
+FirstYamlDocument ParseFirstYamlDocument(const std::string& text) {
+  FirstYamlDocument d;
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts h;
+  if (!parser.HandleNextDocument(h)) return d;  // no document at all
+  if (parser.HandleNextDocument(h)) {
+    // Two documents starting at one place: nothing was read in between (the parser is stuck).
+    if (h.starts.size() == 2 && h.starts[1].pos == h.starts[0].pos) d.stuck_at = h.starts[0];
+    else d.second = h.contents.size() == 2 ? h.contents[1] : h.starts.back();
+  }
+  if (!d.stuck_at) d.node = YAML::Load(text);  // the first document, now known to end
+  return d;
+}
+
 YAML::Node ParseYamlText(const std::string& path, const std::string& text) {
   try {
-    // All documents, to refuse a second one (Load would drop it silently); one parse.
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1) {
-      const YAML::Mark m = docs[1].Mark();
-      throw InputError({path, m.is_null() ? 0 : m.line + 1, m.is_null() ? 0 : m.column + 1}, "",
+    const FirstYamlDocument d = ParseFirstYamlDocument(text);
+    if (d.stuck_at) {
+      const YAML::Mark& m = *d.stuck_at;
+      const std::size_t pos = static_cast<std::size_t>(std::max(m.pos, 0));
+      throw InputError({path, m.line + 1, m.column + 1}, "",
+                       "YAML syntax error: cannot be read from here on" +
+                           (pos < text.size() ? " ('" + std::string(1, text[pos]) + "')" : std::string()));
+    }
+    if (d.second)
+      throw InputError({path, d.second->line + 1, d.second->column + 1}, "",
                        "a second YAML document (after '---') in the file", "",
                        "one document: remove the second, or put its keys into the first");
-    }
-    if (docs.empty() || !docs[0] || docs[0].IsNull())
-      throw InputError({path, 1, 1}, "", "the file is empty", "", "a YAML map");
-    return docs[0];
+    if (!d.node || d.node.IsNull()) throw InputError({path, 1, 1}, "", "the file is empty", "", "a YAML map");
+    return d.node;
   } catch (const YAML::Exception& e) {
     throw InputError({path, e.mark.line + 1, e.mark.column + 1}, "", "YAML syntax error: " + e.msg);
   }

@@ -93,6 +93,17 @@ inline constexpr std::size_t kMaxNumberChars = 100;
 /// Linear in `s`, no recursion.
 bool IsDecimalNumber(const std::string& s);
 
+/// The first YAML document of `text`, and where a second one starts (`second`), if any.
+/// `stuck_at`: yaml-cpp 0.7's parser returns empty documents forever without reading on at
+/// some malformed text (a line that starts with ',' after an indented one), which is why
+/// YAML::LoadAll is not used (it looped until memory ran out); the position it is stuck at.
+/// At most two documents are looked at. Throws YAML::Exception on a syntax error.
+struct FirstYamlDocument {
+  YAML::Node node;
+  std::optional<YAML::Mark> second, stuck_at;
+};
+FirstYamlDocument ParseFirstYamlDocument(const std::string& text);
+
 /// Parses a YAML file (no strictness yet); throws InputError on a missing file or a syntax error.
 YAML::Node LoadYamlFile(const std::string& path);
 /// A YAML file's text (scole::ReadInputFile: a regular file of bounded size, opened once);

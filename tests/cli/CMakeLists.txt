@@ -219,9 +219,11 @@ add_test(NAME cli_sigint COMMAND ${cli_python} ${cli_dir}/check_sigterm.py ${sim
 add_test(NAME cli_sigterm_sweep COMMAND ${cli_python} ${cli_dir}/check_sigterm.py ${sim} ${cli_work}/sigterm_sweep TERM
                                         sweep ${cli_dir}/data/sweep-long.yaml -j 2)
 
-# The progress of a 6-s orbit run: sparse plain lines on stderr (not a terminal), none with --quiet.
+# The progress of an orbit run of 600 simulated seconds (about 6 s in a Release build, six times
+# the second after which progress shows; about 75 s under the sanitizers, run twice within the
+# timeout): sparse plain lines on stderr (not a terminal), none with --quiet.
 add_test(NAME cli_progress COMMAND ${cli_python} ${cli_dir}/check_progress.py ${sim} ${cli_work}/progress
-                                   ${PROJECT_SOURCE_DIR}/data/configs/scole-orbit.yaml --set simulation.duration=1500)
+                                   ${PROJECT_SOURCE_DIR}/data/configs/scole-orbit.yaml --set simulation.duration=600)
 set_tests_properties(cli_progress PROPERTIES LABELS "cli;progress" TIMEOUT 300)
 
 # Sweeps: the bundled one (a broken case recorded, the sweep goes on; --resume), a seeded

@@ -22,7 +22,16 @@ namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
+// gcc defines __SANITIZE_ADDRESS__ under -fsanitize=address; clang answers __has_feature.
 #if defined(__SANITIZE_ADDRESS__)
+#define SCOLE_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SCOLE_ASAN 1
+#endif
+#endif
+
+#if defined(SCOLE_ASAN)
 #define SCOLE_COUNT_MALLOC 0
 #else
 #define SCOLE_COUNT_MALLOC 1

@@ -119,6 +119,17 @@ TEST_F(io_Hostile, ASecondYamlDocumentIsAnError) {
   EXPECT_TRUE(Has(set, "--set name=a") && Has(set, "a second YAML document")) << set;
 }
 
+// Found by fuzz_scenario and fuzz_model (class 2): after an indented line, a line that starts
+// with ',' makes yaml-cpp 0.7's parser return empty documents forever without reading on, and
+// YAML::LoadAll collected them until memory ran out (17 GB in a minute for 44 bytes). Now a
+// syntax error at the ',' that stops it, in a file and in a --set value.
+TEST_F(io_Hostile, AParserThatStopsReadingIsASyntaxErrorNotALoop) {
+  const std::string e = ErrorOf([&] { LoadModel(Write("stuck.yaml", "# a comment\n ,name: x\nunits: SI\n")); });
+  EXPECT_TRUE(Has(e, "stuck.yaml:2:2: YAML syntax error: cannot be read from here on (',')")) << e;
+  const std::string set = ErrorOf([&] { ParseSetArgument("name=\n ,a: b\nc: d"); });
+  EXPECT_TRUE(Has(set, "--set name=") && Has(set, "not valid YAML")) << set;
+}
+
 // Class 5: special files. /dev/zero was read until memory ran out; a FIFO blocked in open()
 // (ctest's timeout would end this test if it still did); a file above the limit is refused
 // before it is read.

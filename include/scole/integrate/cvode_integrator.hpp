@@ -42,8 +42,8 @@ struct CvodeOptions {
   template <typename Archive>
   void Serialize(Archive& a) {
     a.Visit(SCOLE_NVP(method));
-    a.Visit(NameValue<double>{"rtol", &rtol, Form::kPositive});
-    a.Visit(NameValue<double>{"atol", &atol, Form::kPositive});
+    a.Visit(Key("rtol", &rtol, {.form = Form::kPositive}));
+    a.Visit(Key("atol", &atol, {.form = Form::kPositive}));
     a.Visit(Key("max_order", &max_order, {.form = Form::kIntOrAuto}));
   }
   /// Throws InputError whose key is the option's name (`rtol`; the config reader prefixes
