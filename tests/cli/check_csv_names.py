@@ -9,21 +9,16 @@ usage: check_csv_names.py SCOLE_SIM CONFIGS_DIR WORK
 import csv
 import json
 import os
-import shutil
 import subprocess
 import sys
 
-from cli_check import finish
+from cli_check import finish, start
 
 NAME = 'a, "b"\nc'
 
 
 def main():
-    if len(sys.argv) != 4:
-        sys.exit(__doc__)
-    sim, configs, work = sys.argv[1:]
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
+    sim, configs, work = start(__doc__, 3)
     out = os.path.join(work, "names")
     args = [sim, os.path.join(configs, "scole-roll30-actuators.yaml"), "-q", "-o", out, "--set", "output=null",
             "--set", 'actuation.schemes[0].name="a, \\"b\\"\\nc"']

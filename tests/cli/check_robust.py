@@ -18,13 +18,12 @@
 usage: check_robust.py SCOLE_SIM CONFIGS_DIR CLI_DATA_DIR WORK
 """
 import csv
-import json
 import os
 import shutil
 import subprocess
 import sys
 
-from cli_check import finish
+from cli_check import finish, summary
 
 
 def run(args, env=None, rc=0):
@@ -33,11 +32,6 @@ def run(args, env=None, rc=0):
     if p.returncode != rc:
         sys.exit(f"{' '.join(args)}: exit {p.returncode}, expected {rc}\n{p.stdout}\n{p.stderr}")
     return p
-
-
-def summary(out):
-    with open(os.path.join(out, "summary.json"), encoding="utf-8") as f:
-        return json.load(f)
 
 
 def check_picture_failure(sim, configs, work, problems):

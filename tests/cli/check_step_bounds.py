@@ -29,14 +29,12 @@ laboratory's tabulations missed the maneuver by before (issue 15).
 usage: check_step_bounds.py SCOLE_SIM CONFIGS_DIR WORK
 """
 import csv
-import json
 import math
 import os
-import shutil
 import subprocess
 import sys
 
-from cli_check import finish
+from cli_check import finish, start, summary
 
 
 def run(sim, config, out, sets, rc=0):
@@ -47,11 +45,6 @@ def run(sim, config, out, sets, rc=0):
     if p.returncode != rc:
         sys.exit(f"{' '.join(args)}: exit {p.returncode}, expected {rc}\n{p.stdout}\n{p.stderr}")
     return p
-
-
-def summary(out):
-    with open(os.path.join(out, "summary.json"), encoding="utf-8") as f:
-        return json.load(f)
 
 
 def last_row(out, column):
@@ -155,11 +148,7 @@ def check_refused(sim, configs, work, problems):
 
 
 def main():
-    if len(sys.argv) != 4:
-        sys.exit(__doc__)
-    sim, configs, work = sys.argv[1:]
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
+    sim, configs, work = start(__doc__, 3)
     problems = []
     check_refused(sim, configs, work, problems)
     check_short_pulse(sim, configs, work, problems)

@@ -21,12 +21,11 @@ usage: check_too_large.py SCOLE_SIM CONFIGS_DIR WORK
 import json
 import os
 import resource
-import shutil
 import subprocess
 import sys
 import time
 
-from cli_check import finish
+from cli_check import finish, start
 
 
 def run(sim, config, out, sets, limit=None):
@@ -100,11 +99,7 @@ def check_rlimit(sim, configs, work, problems):
 
 
 def main():
-    if len(sys.argv) != 4:
-        sys.exit(__doc__)
-    sim, configs, work = sys.argv[1:]
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
+    sim, configs, work = start(__doc__, 3)
     problems = []
     check_cap(sim, configs, work, problems)
     check_dense_cap(sim, configs, work, problems)
